@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <list>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -426,9 +428,79 @@ std::string targets_text(const Resolved& r, const AutoSpec& spec) {
   return t;
 }
 
+/// What a design computes besides the controller and its achieved numbers.
+enum class Extras {
+  all,            ///< auto_tune: also the reference-filter form when the weights fall short
+  tradeoff_row,   ///< a trade-off row: the row reads only pid, iae_load, overshoot, max_abs_u
+};
+
+AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extras extras);
+
+/// The inputs auto_tradeoff's rows depend on, written exactly (%a): the plant and every field
+/// of the spec but Ms, Ms_given and pm_deg, which each row sets itself.
+std::string tradeoff_key(const TransferFunction& plant, const AutoSpec& spec) {
+  std::string k;
+  char buf[40];
+  const auto num = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%a,", v);
+    k += buf;
+  };
+  const auto opt = [&](const std::optional<double>& v) {
+    if (v) num(*v);
+    else k += "-,";
+  };
+  for (double c : plant.num().coeffs()) num(c);
+  k += '/';
+  for (double c : plant.den().coeffs()) num(c);
+  k += '/';
+  num(plant.Ts());
+  num(plant.delay());
+  k += std::to_string(static_cast<int>(spec.controller)) + ',' + std::to_string(static_cast<int>(spec.focus)) +
+       ',' + std::to_string(static_cast<int>(spec.discretization)) + ',';
+  opt(spec.Mt);
+  opt(spec.wc);
+  num(spec.N);
+  opt(spec.Tf);
+  opt(spec.noise_gain);
+  num(spec.overshoot);
+  num(spec.Ts);
+  return k;
+}
+
+AutoTradeoff compute_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
+  AutoTradeoff out;
+  for (int i = 0; i <= 8; ++i) {
+    AutoSpec s = spec;
+    s.Ms = 1.2 + 0.1 * i;
+    s.Ms_given = true;
+    s.pm_deg.reset();
+    s.wc.reset();
+    s.wc = spec.wc;
+    try {
+      const AutoResult r = auto_design(plant, s, Extras::tradeoff_row);
+      AutoTradeoffRow row;
+      row.Ms = s.Ms;
+      row.pid = r.pid;
+      row.iae_load = r.achieved.iae_load;
+      row.overshoot = r.achieved.overshoot;
+      row.max_abs_u = r.achieved.max_abs_u;
+      out.rows.push_back(row);
+    } catch (const std::domain_error&) {
+      out.unreachable.push_back(s.Ms);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 AutoResult auto_tune(const TransferFunction& plant, const AutoSpec& spec) {
+  return auto_design(plant, spec, Extras::all);
+}
+
+namespace {
+
+AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extras extras) {
   Resolved r = resolve_targets(spec);
   runtime_discretization(spec.discretization);  // validates
   AutoResult res;
@@ -530,6 +602,7 @@ AutoResult auto_tune(const TransferFunction& plant, const AutoSpec& spec) {
   res.achieved.max_abs_u = w.metrics.max_abs_u;
   res.achieved.iae_setpoint = w.metrics.iae;
   res.setpoint.reaches_target = w.reaches_target;
+  if (extras == Extras::tradeoff_row) return res;
   res.setpoint.criterion = std::string("minimum IAE of a unit setpoint step subject to overshoot <= ") +
                            fmt(spec.overshoot) + " %, " + (pid ? "b, c" : "b") + " in [0, 1]" +
                            (w.reaches_target ? "" : "; out of reach: the smallest overshoot instead");
@@ -589,28 +662,29 @@ AutoResult auto_tune(const TransferFunction& plant, const AutoSpec& spec) {
   return res;
 }
 
+}  // namespace
+
+// A tuner (`twodof tune`) redesigns on every move of a knob, and the trade-off, nine designs,
+// does not depend on the Ms a person drags: the last few trade-offs are kept by their inputs
+// (tradeoff_key).  The rows are a pure function of those inputs, so a kept one is exactly
+// what computing it again would give.
 AutoTradeoff auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
-  AutoTradeoff out;
-  for (int i = 0; i <= 8; ++i) {
-    AutoSpec s = spec;
-    s.Ms = 1.2 + 0.1 * i;
-    s.Ms_given = true;
-    s.pm_deg.reset();
-    s.wc.reset();
-    s.wc = spec.wc;
-    try {
-      const AutoResult r = auto_tune(plant, s);
-      AutoTradeoffRow row;
-      row.Ms = s.Ms;
-      row.pid = r.pid;
-      row.iae_load = r.achieved.iae_load;
-      row.overshoot = r.achieved.overshoot;
-      row.max_abs_u = r.achieved.max_abs_u;
-      out.rows.push_back(row);
-    } catch (const std::domain_error&) {
-      out.unreachable.push_back(s.Ms);
-    }
+  static std::mutex mutex;
+  static std::list<std::pair<std::string, AutoTradeoff>> kept;  // most recent first
+  constexpr std::size_t kKept = 8;
+  const std::string key = tradeoff_key(plant, spec);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = kept.begin(); it != kept.end(); ++it)
+      if (it->first == key) {
+        kept.splice(kept.begin(), kept, it);
+        return it->second;
+      }
   }
+  AutoTradeoff out = compute_tradeoff(plant, spec);
+  const std::lock_guard<std::mutex> lock(mutex);
+  kept.emplace_front(key, out);
+  if (kept.size() > kKept) kept.pop_back();
   return out;
 }
 

@@ -388,6 +388,43 @@ TEST(AutoTune, TradeoffOverMs) {
   }
 }
 
+// The rows are the designs auto_tune gives for their Ms (the row skips only the
+// reference-filter form), and a trade-off is kept by its inputs: another Ms (which every row
+// sets itself) gives the same rows, another N other rows.
+TEST(AutoTune, TradeoffRowsAreTheDesignsAndAreKeptByTheirInputs) {
+  const TransferFunction P = tf({1.0}, {1.0, 3.0, 3.0, 1.0});
+  AutoSpec spec = pid_spec();
+  spec.Ts = 0.05;  // 011_auto_third_order_pid: its weights fall short, a reference filter is sought
+  const AutoTradeoff t = auto_tradeoff(P, spec);
+  ASSERT_EQ(t.rows.size(), 9u);
+  for (const AutoTradeoffRow& row : t.rows) {
+    AutoSpec s = spec;
+    s.Ms = row.Ms;
+    const AutoResult r = auto_tune(P, s);
+    EXPECT_EQ(r.pid.Kp, row.pid.Kp) << row.Ms;
+    EXPECT_EQ(r.pid.Ki, row.pid.Ki) << row.Ms;
+    EXPECT_EQ(r.pid.Kd, row.pid.Kd) << row.Ms;
+    EXPECT_EQ(r.pid.b, row.pid.b) << row.Ms;
+    EXPECT_EQ(r.pid.c, row.pid.c) << row.Ms;
+    EXPECT_EQ(r.achieved.iae_load, row.iae_load) << row.Ms;
+    EXPECT_EQ(r.achieved.overshoot, row.overshoot) << row.Ms;
+    EXPECT_EQ(r.achieved.max_abs_u, row.max_abs_u) << row.Ms;
+  }
+  EXPECT_TRUE(auto_tune(P, spec).setpoint.reference_filter.has_value());
+  AutoSpec other_ms = spec;
+  other_ms.Ms = 1.7;
+  const AutoTradeoff t2 = auto_tradeoff(P, other_ms);
+  ASSERT_EQ(t2.rows.size(), t.rows.size());
+  for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_EQ(t2.rows[i].pid.Ki, t.rows[i].pid.Ki);
+  AutoSpec other_n = spec;
+  other_n.N = 5.0;
+  const AutoTradeoff t3 = auto_tradeoff(P, other_n);
+  ASSERT_FALSE(t3.rows.empty());
+  EXPECT_NE(t3.rows.front().pid.Ki, t.rows.front().pid.Ki);
+  const Pid2& p5 = t3.rows.front().pid;
+  EXPECT_NEAR(p5.Tf, p5.Kd / p5.Kp / 5.0, 1e-12 * p5.Tf);  // Tf = Td/N
+}
+
 TEST(AutoTune, Errors) {
   const TransferFunction P = tf({1.0}, {1.0, 1.0}).with_delay(1.0);
   AutoSpec s;
