@@ -70,7 +70,7 @@
     session: null, initial: null, last: null,
     good: null, spec: null,
     knobs: [], knobsMethod: null, dragging: null,
-    pending: null, inFlight: false, idleWaiters: [],
+    pending: null, inFlight: false, drawing: 0, idleWaiters: [],
     moves: [], saved: null, exported: null,
   };
 
@@ -78,6 +78,10 @@
   const clone = (x) => JSON.parse(JSON.stringify(x));
   const esc = (s) => String(s).replace(/[&<>"']/g, (c) => ({'&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;'}[c]));
   const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
+  const shownHtml = new Map();
+  function setInner(id, html) {  // a table left as it is when its text is (no new layout)
+    if (shownHtml.get(id) !== html) shownHtml.set(id, html), $(id).innerHTML = html;
+  }
 
   function fmt(v, digits = 4) {
     if (v === null || v === undefined) return '—';
@@ -116,18 +120,24 @@
     return new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
   }
 
+  // Coalescing: one request is in flight at a time; the moves made meanwhile replace each other
+  // in `pending`, so a drag sends a request only when the previous one has answered, and always
+  // ends on the last value.  The next request goes out as soon as an answer arrives, before
+  // that answer is drawn: the server designs while the page draws.
   function schedule(spec, t0, source) {
     if (st.pending) st.pending.spec = spec, st.pending.source = source;
     else st.pending = {spec, t0, source};
     if (!st.inFlight) sendNext();
   }
 
+  function settled() {  // nothing pending, in flight or being drawn: wake whoever waits
+    if (st.pending || st.inFlight || st.drawing) return;
+    setBusy(false);
+    st.idleWaiters.splice(0).forEach((w) => w());
+  }
+
   async function sendNext() {
-    if (!st.pending) {
-      setBusy(false);
-      st.idleWaiters.splice(0).forEach((w) => w());
-      return;
-    }
+    if (!st.pending) return settled();
     const {spec, t0, source} = st.pending;
     st.pending = null;
     st.inFlight = true;
@@ -135,15 +145,19 @@
     const tSend = performance.now();
     const {ok, data, bytes} = await postJson('/api/design', spec);
     const tReceived = performance.now();
+    st.inFlight = false;
     if (ok) {
       st.good = spec;
       st.last = data;
+      st.drawing += 1;
+      if (st.pending) sendNext();
       clearError();
       const tRender = performance.now();
       render();
       const tRendered = performance.now();
       await painted();
       const tDrawn = performance.now();
+      st.drawing -= 1;
       st.moves.push({source, redraw_ms: tDrawn - t0, server_ms: data.server_ms, server_cpu_ms: data.server_cpu_ms,
                      fetch_ms: tReceived - tSend, render_ms: tDrawn - tReceived,
                      script_ms: tRendered - tRender, bytes, cached: !!data.cached});
@@ -155,8 +169,7 @@
         if (st.knobsMethod !== st.good.design.method) buildKnobs();
       }
     }
-    st.inFlight = false;
-    sendNext();
+    if (!st.inFlight) sendNext(); else settled();
   }
 
   function setBusy(on) {
@@ -496,7 +509,7 @@
       }
       h += '</tr>';
     }
-    $('verdict').innerHTML = h;
+    setInner('verdict', h);
     $('loop').textContent = (st.last.design.verdict && st.last.design.verdict.loop) || '';
   }
 
@@ -522,12 +535,12 @@
       h += '<tr data-key="' + key + '"><td>' + esc(name) + '</td>' +
            cols.map((m) => (m ? cell(get(m)) : '<td></td>')).join('') + '</tr>';
     }
-    $('metrics').innerHTML = h;
+    setInner('metrics', h);
   }
 
   function renderWarnings() {
     const list = [].concat(st.last.design.warnings || [], st.last.notes || []);
-    $('warnings').innerHTML = list.length ? list.map((w) => '<li>' + esc(w) + '</li>').join('') : '<li>none</li>';
+    setInner('warnings', list.length ? list.map((w) => '<li>' + esc(w) + '</li>').join('') : '<li>none</li>');
   }
 
   function render() {
@@ -588,44 +601,52 @@
     return [r[0] - pad, r[1] + pad];
   }
 
+  // A plot is drawn once and then updated: the frame (grid, ticks, labels) is rebuilt only when
+  // its ranges or texts change, and each series is one <path> whose `d` is set; a slider move
+  // rewrites a few attributes instead of parsing new SVG.
   function drawPlot(fig, cfg) {
     const pw = W - M.l - M.r, ph = H - M.t - M.b;
     const xs = cfg.series.map((s) => s.x);
     let [x0, x1] = cfg.xrange || finiteRange(xs) || [0, 1];
     if (cfg.xlog) x0 = Math.log10(x0), x1 = Math.log10(x1);
     if (x1 <= x0) x1 = x0 + 1;
-    let [y0, y1] = cfg.yrange || yRange(cfg.series);
+    let [y0, y1] = cfg.yrange || sticky(fig, yRange(cfg.series));
     const X = (v) => M.l + ((cfg.xlog ? Math.log10(v) : v) - x0) / (x1 - x0) * pw;
     const Y = (v) => M.t + (1 - (v - y0) / (y1 - y0)) * ph;
     const clampPx = (p, lo, hi) => Math.min(hi + 10 * (hi - lo), Math.max(lo - 10 * (hi - lo), p));
-    let g = '';
-    // grid and ticks
-    const xt = [];
-    if (cfg.xlog) for (let k = Math.ceil(x0); k <= Math.floor(x1); ++k) xt.push(Math.pow(10, k));
-    else { const s = niceStep(x1 - x0, 6); for (let v = Math.ceil(x0 / s) * s; v <= x1 + 1e-9 * s; v += s) xt.push(v); }
-    const ys = niceStep(y1 - y0, 5), yt = [];
-    for (let v = Math.ceil(y0 / ys) * ys; v <= y1 + 1e-9 * ys; v += ys) yt.push(v);
-    for (const v of xt) {
-      const px = X(v).toFixed(1);
-      g += '<line class="grid" x1="' + px + '" x2="' + px + '" y1="' + M.t + '" y2="' + (M.t + ph) + '"/>';
-      g += '<text x="' + px + '" y="' + (M.t + ph + 14) + '" text-anchor="middle">' + esc(tickLabel(v)) + '</text>';
+    const frameKey = [x0, x1, y0, y1, cfg.xlog, cfg.title, cfg.xlabel, cfg.ylabel].join('|');
+    if (fig.frameKey !== frameKey) {
+      fig.frameKey = frameKey;
+      let g = '';
+      const xt = [];
+      if (cfg.xlog) for (let k = Math.ceil(x0); k <= Math.floor(x1); ++k) xt.push(Math.pow(10, k));
+      else { const s = niceStep(x1 - x0, 6); for (let v = Math.ceil(x0 / s) * s; v <= x1 + 1e-9 * s; v += s) xt.push(v); }
+      const ys = niceStep(y1 - y0, 5), yt = [];
+      for (let v = Math.ceil(y0 / ys) * ys; v <= y1 + 1e-9 * ys; v += ys) yt.push(v);
+      for (const v of xt) {
+        const px = X(v).toFixed(1);
+        g += '<line class="grid" x1="' + px + '" x2="' + px + '" y1="' + M.t + '" y2="' + (M.t + ph) + '"/>';
+        g += '<text x="' + px + '" y="' + (M.t + ph + 14) + '" text-anchor="middle">' + esc(tickLabel(v)) + '</text>';
+      }
+      for (const v of yt) {
+        const py = Y(v).toFixed(1);
+        g += '<line class="grid" x1="' + M.l + '" x2="' + (M.l + pw) + '" y1="' + py + '" y2="' + py + '"/>';
+        g += '<text x="' + (M.l - 4) + '" y="' + (Number(py) + 4) + '" text-anchor="end">' + esc(tickLabel(v)) + '</text>';
+      }
+      g += '<rect class="axis" x="' + M.l + '" y="' + M.t + '" width="' + pw + '" height="' + ph + '"/>';
+      g += '<text class="title" x="' + M.l + '" y="14">' + esc(cfg.title) + '</text>';
+      g += '<text class="xlabel" x="' + (M.l + pw / 2) + '" y="' + (H - 6) + '" text-anchor="middle">' + esc(cfg.xlabel) + '</text>';
+      g += '<text class="ylabel" transform="translate(13 ' + (M.t + ph / 2) + ') rotate(-90)" text-anchor="middle">' + esc(cfg.ylabel) + '</text>';
+      fig.frame.innerHTML = g;
     }
-    for (const v of yt) {
-      const py = Y(v).toFixed(1);
-      g += '<line class="grid" x1="' + M.l + '" x2="' + (M.l + pw) + '" y1="' + py + '" y2="' + py + '"/>';
-      g += '<text x="' + (M.l - 4) + '" y="' + (Number(py) + 4) + '" text-anchor="end">' + esc(tickLabel(v)) + '</text>';
-    }
-    g += '<rect class="axis" x="' + M.l + '" y="' + M.t + '" width="' + pw + '" height="' + ph + '"/>';
-    g += '<text class="title" x="' + M.l + '" y="14">' + esc(cfg.title) + '</text>';
-    g += '<text class="xlabel" x="' + (M.l + pw / 2) + '" y="' + (H - 6) + '" text-anchor="middle">' + esc(cfg.xlabel) + '</text>';
-    g += '<text class="ylabel" transform="translate(13 ' + (M.t + ph / 2) + ') rotate(-90)" text-anchor="middle">' + esc(cfg.ylabel) + '</text>';
-    const clip = 'clip-' + fig.id;
-    g += '<clipPath id="' + clip + '"><rect x="' + M.l + '" y="' + M.t + '" width="' + pw + '" height="' + ph + '"/></clipPath>';
-    g += '<g clip-path="url(#' + clip + ')">';
+    let circles = '';
     for (const c of cfg.circles || []) {
       const cx = X(c.x), cy = Y(c.y), r = Math.abs(X(c.x + c.r) - cx);
-      if (isNum(cx) && isNum(r)) g += '<circle class="' + c.cls + '" cx="' + cx.toFixed(1) + '" cy="' + cy.toFixed(1) + '" r="' + r.toFixed(1) + '"/>';
+      if (isNum(cx) && isNum(r)) circles += '<circle class="' + c.cls + '" cx="' + cx.toFixed(1) + '" cy="' + cy.toFixed(1) + '" r="' + r.toFixed(1) + '"/>';
     }
+    setHtml(fig, 'circles', circles);
+    const names = new Set();
+    let order = [];
     for (const s of cfg.series) {
       if (!s.x || !s.y) continue;
       let d = '', pen = false;
@@ -636,41 +657,80 @@
         d += (pen ? 'L' : 'M') + px.toFixed(1) + ' ' + py.toFixed(1);
         pen = true;
       }
-      if (d) g += '<path class="series ' + s.cls + '" data-series="' + s.name + '" d="' + d + '"/>';
+      if (!d) continue;
+      let p = fig.paths.get(s.name);
+      if (!p) {
+        p = document.createElementNS(SVG_NS, 'path');
+        p.setAttribute('data-series', s.name);
+        fig.paths.set(s.name, p);
+      }
+      const cls = 'series ' + s.cls;
+      if (p.getAttribute('class') !== cls) p.setAttribute('class', cls);
+      if (p.getAttribute('d') !== d) p.setAttribute('d', d);
+      names.add(s.name);
+      order.push(p);
     }
+    for (const [name, p] of fig.paths) if (!names.has(name)) p.remove(), fig.paths.delete(name);
+    // z-order as listed (the design on top); moved only when it differs
+    const now = [...fig.lines.children];
+    if (now.length !== order.length || order.some((p, i) => now[i] !== p)) order.forEach((p) => fig.lines.appendChild(p));
+    let marks = '';
     for (const p of cfg.marks || []) {
       const px = X(p.x), py = Y(p.y);
-      g += '<path class="critical" d="M' + (px - 4) + ' ' + py + 'L' + (px + 4) + ' ' + py + 'M' + px + ' ' + (py - 4) + 'L' + px + ' ' + (py + 4) + '"/>';
+      marks += '<path class="critical" d="M' + (px - 4) + ' ' + py + 'L' + (px + 4) + ' ' + py + 'M' + px + ' ' + (py - 4) + 'L' + px + ' ' + (py + 4) + '"/>';
     }
-    g += '</g>';
-    let ny = M.t + 14;
+    setHtml(fig, 'marks', marks);
+    let notes = '', ny = M.t + 14;
     for (const n of cfg.notes || []) {
-      g += '<text class="note" x="' + (M.l + 6) + '" y="' + ny + '">' + esc(n) + '</text>';
+      notes += '<text class="note" x="' + (M.l + 6) + '" y="' + ny + '">' + esc(n) + '</text>';
       ny += 14;
     }
-    fig.svg.innerHTML = g;
+    setHtml(fig, 'notes', notes);
   }
 
+  // The y axis stays while the curves fit in it and fill at least 60 % of it: a slider move
+  // then redraws the curves only, not the grid and ticks (and the eye keeps its reference).
+  function sticky(fig, r) {
+    const k = fig.yKept;
+    if (k && r[0] >= k[0] && r[1] <= k[1] && r[1] - r[0] >= 0.6 * (k[1] - k[0])) return k;
+    fig.yKept = r;
+    return r;
+  }
+
+  function setHtml(fig, part, html) {
+    if (fig.html[part] !== html) fig.html[part] = html, fig[part].innerHTML = html;
+  }
+
+  const SVG_NS = 'http://www.w3.org/2000/svg';
+  const figures = new Map();
+
   function figure(id) {
-    let f = document.getElementById(id);
-    if (!f) {
-      f = document.createElement('figure');
-      f.id = id;
-      const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
-      svg.setAttribute('viewBox', '0 0 ' + W + ' ' + H);
-      svg.setAttribute('role', 'img');
-      f.appendChild(svg);
-      $('plots').appendChild(f);
-    }
-    return {id, svg: f.querySelector('svg')};
+    let fig = figures.get(id);
+    if (fig) return fig;
+    const f = document.createElement('figure');
+    f.id = id;
+    const svg = document.createElementNS(SVG_NS, 'svg');
+    svg.setAttribute('viewBox', '0 0 ' + W + ' ' + H);
+    svg.setAttribute('role', 'img');
+    const pw = W - M.l - M.r, ph = H - M.t - M.b, clip = 'clip-' + id;
+    svg.innerHTML = '<g class="frame"></g><clipPath id="' + clip + '"><rect x="' + M.l + '" y="' + M.t +
+      '" width="' + pw + '" height="' + ph + '"/></clipPath><g clip-path="url(#' + clip + ')">' +
+      '<g class="circles"></g><g class="lines"></g><g class="marks"></g></g><g class="notes"></g>';
+    f.appendChild(svg);
+    $('plots').appendChild(f);
+    const q = (c) => svg.querySelector('g.' + c);
+    fig = {id, svg, frame: q('frame'), circles: q('circles'), lines: q('lines'), marks: q('marks'),
+           notes: q('notes'), paths: new Map(), frameKey: null, html: {}};
+    figures.set(id, fig);
+    return fig;
   }
 
   function renderLegend() {
     const b = st.last.baseline;
-    $('legend').innerHTML = '<span><i></i>this design: ' + esc(st.last.label) + '</span>' +
+    setInner('legend', '<span><i></i>this design: ' + esc(st.last.label) + '</span>' +
       '<span><i class="opened"></i>as opened: ' + esc(st.initial.label) + '</span>' +
       (b ? '<span><i class="baseline"></i>' + esc(b.label) + '</span>' : '') +
-      '<span><i class="ref"></i>reference r</span>';
+      '<span><i class="ref"></i>reference r</span>');
   }
 
   function renderPlots() {
@@ -764,7 +824,7 @@
   window.twodofTune = {
     state: st,
     ready: null,
-    idle: () => (st.inFlight || st.pending ? new Promise((r) => st.idleWaiters.push(r)) : Promise.resolve()),
+    idle: () => (st.inFlight || st.pending || st.drawing ? new Promise((r) => st.idleWaiters.push(r)) : Promise.resolve()),
     fmt,
   };
   window.twodofTune.ready = new Promise((resolve, reject) => {

@@ -221,6 +221,9 @@ void TuneServer::Impl::routes(TuneServer&) {
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
+  // no Nagle: an answer is written as headers then body, and the body's last segment would
+  // otherwise wait for the page's delayed ACK (up to 40 ms on Linux) on a kept-alive connection
+  http.set_tcp_nodelay(true);
   http.set_payload_max_length(options.max_body);
   http.set_read_timeout(5, 0);
   http.set_write_timeout(5, 0);

@@ -122,8 +122,8 @@ TEST_F(TuneApi, DesignAnswersWhatTheCommandLinePrints) {
   EXPECT_EQ(j["label"], "2DOF PID (linear-motor, wc = 20)");
   // curves: the setpoint step settles at 1 m (closed loop wc/(s + wc)); the load step starts at 0
   const json& sp = j["curves"]["setpoint"];
-  ASSERT_GT(sp["t"].size(), 50u);
-  EXPECT_LE(sp["t"].size(), 500u);
+  ASSERT_GT(sp["t"].size(), 10u);
+  EXPECT_LE(sp["t"].size(), 2 * 368u);  // at most a few samples per pixel column (tune_curves.hpp)
   EXPECT_NEAR(sp["y"].back().get<double>(), 1.0, 1e-3);
   EXPECT_DOUBLE_EQ(sp["t"].back().get<double>(), 0.667);
   EXPECT_EQ(j["curves"]["load"]["y"].front().get<double>(), 0.0);

@@ -12,9 +12,14 @@
 // the step horizon is the SPEC's [simulation] horizon and the frequencies span
 // [0.1/horizon, pi/Ts] (the report's S/T range).  Units: time s, frequency rad/s, magnitude
 // dB, phase deg; y and u in the plant's units.
-// Curves for people: the step responses are thinned to at most `max_points` exact samples
-// (report/decimate.hpp, RDP), metrics are taken on the full runs, and the JSON rounds every
-// plotted number to 6 significant digits.
+// Curves for a plot of the page (web/tune.js: a plot area of 368 x 208 px): every curve keeps
+// only the exact samples its plot can show -- those farther than tolerance_px, vertically, from
+// the line through the others (Ramer-Douglas-Peucker, each signal's span over the plot's
+// height; report/decimate.hpp), and where that leaves more than 4 per pixel column (noise),
+// the first, last, minimum and maximum per column instead (bucket extrema: peaks and jumps
+// kept) -- and the JSON prints each number with the digits the plot needs (a step of at most
+// 1e-4 of the signal's span; frequencies to 5 significant digits).  Metrics are taken on the
+// full runs, never on the thinned curves.
 #include <optional>
 #include <string>
 
@@ -34,7 +39,10 @@ struct CurveAxes {
   double w_lo = 0.1, w_hi = 1e3; ///< [rad/s]
   int frequencies = 240;         ///< points of the Bode and S/T grid
   int nyquist_points = 120;      ///< starting points of the Nyquist curve (refined near -1)
-  std::size_t max_points = 500;  ///< samples kept per step curve
+  double plot_width_px = 368;    ///< the page's plot area (web/tune.js: W - M.l - M.r)
+  double plot_height_px = 208;   ///< (H - M.t - M.b)
+  double tolerance_px = 0.25;    ///< largest vertical distance of a dropped sample to the line
+  double nyquist_window = 1.98;  ///< height of the page's smallest Nyquist window [-]
 };
 
 /// The session's axes for a SPEC run at sample time Ts [s] over horizon [s].

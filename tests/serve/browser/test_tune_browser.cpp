@@ -289,6 +289,16 @@ TEST(TuneBrowser, LinearMotorSlidersPlotsSaveExportErrorsAndMethodSwitch) {
   EXPECT_EQ(page.eval("Number(document.querySelector('#knobs [data-key=wc] input[type=number]').value)"), wc);
   EXPECT_NE(page.path_of("plot-setpoint-y", "design"), y0);
   EXPECT_NE(page.verdict_cell("Ms"), Ms0);
+  // each plotted curve is one path with a point per sample the server sent (the curves of
+  // /api/design, thinned to what the plot shows: tests/serve/test_tune_curves.cpp)
+  for (const auto& [figure, curve] : {std::pair<std::string, std::string>{"plot-setpoint-y", "setpoint.t"},
+                                      {"plot-load-u", "load.t"}, {"plot-S_db-T_db", "frequency.w"},
+                                      {"plot-L_deg", "frequency.w"}}) {
+    const std::string d = page.path_of(figure, "design");
+    EXPECT_EQ(static_cast<std::size_t>(std::count_if(d.begin(), d.end(), [](char ch) { return ch == 'M' || ch == 'L'; })),
+              page.state("last.curves." + curve).size()) << figure;
+    EXPECT_EQ(page.eval("document.querySelectorAll('#" + figure + " path[data-series=design]').length"), 1) << figure;
+  }
   EXPECT_EQ(page.state("initial.design"), page.state("session.initial.design"));
   EXPECT_NE(page.state("initial.design"), page.state("last.design"));  // the ghost stays the opened design
   const fs::path saved = save_and_check(page, dir, "000_linear_motor_wc12_tuned.toml");
@@ -378,18 +388,19 @@ class LatencyReport : public ::testing::Environment {
     const std::string path = std::string(TWODOF_BINARY_DIR) + "/tune_latency.json";
     std::ofstream(path) << log.dump(2) << "\n";
     std::printf("tune latency (ms; slider move -> redrawn plots, server-side design + verdict + curves):\n");
-    std::printf("%-34s %6s %14s %14s %14s\n", "example", "moves", "redraw med/max", "server med/max",
-                "server CPU");
+    std::printf("%-34s %6s %14s %14s %14s %8s\n", "example", "moves", "redraw med/max", "server med/max",
+                "server CPU", "KB med");
     for (const auto& [name, entry] : log.items()) {
-      std::vector<double> redraw, server, cpu;
+      std::vector<double> redraw, server, cpu, kb;
       for (const auto& m : entry["moves"])
         if (!m.value("cached", false))
-          redraw.push_back(m["redraw_ms"]), server.push_back(m["server_ms"]), cpu.push_back(m["server_cpu_ms"]);
+          redraw.push_back(m["redraw_ms"]), server.push_back(m["server_ms"]), cpu.push_back(m["server_cpu_ms"]),
+              kb.push_back(m.value("bytes", 0.0) / 1000.0);
       if (redraw.empty()) continue;
-      for (auto* v : {&redraw, &server, &cpu}) std::sort(v->begin(), v->end());
-      std::printf("%-34s %6zu %7.1f/%6.1f %7.1f/%6.1f %7.1f/%6.1f\n", name.c_str(), redraw.size(),
+      for (auto* v : {&redraw, &server, &cpu, &kb}) std::sort(v->begin(), v->end());
+      std::printf("%-34s %6zu %7.1f/%6.1f %7.1f/%6.1f %7.1f/%6.1f %8.1f\n", name.c_str(), redraw.size(),
                   redraw[redraw.size() / 2], redraw.back(), server[server.size() / 2], server.back(),
-                  cpu[cpu.size() / 2], cpu.back());
+                  cpu[cpu.size() / 2], cpu.back(), kb[kb.size() / 2]);
     }
     std::printf("(cached answers left out) load average: %s", twodof::testing::read_text_file("/proc/loadavg").c_str());
     std::printf("written to %s\n", path.c_str());
