@@ -267,7 +267,8 @@ Generated from_design(const toml::table& spec, codegen::CType type, bool allow_u
 }  // namespace
 
 std::vector<report::OutputFile> codegen_files(const toml::table& spec, const std::string& type_name,
-                                              bool allow_unstable, std::vector<std::string>* warnings) {
+                                              bool allow_unstable, std::vector<std::string>* warnings,
+                                              std::string* realization) {
   codegen::CType type;
   try {
     type = codegen::ctype_from_string(type_name);
@@ -280,6 +281,7 @@ std::vector<report::OutputFile> codegen_files(const toml::table& spec, const std
   else if (spec.contains("design")) g = from_design(spec, type, allow_unstable);
   else throw SpecError("controller", "missing: give [controller] (form = \"pid2\", \"rst\" or \"switching-pi\") or [design]");
   if (warnings) *warnings = g.warnings;
+  if (realization) *realization = g.files.realization;
   return {{g.name + ".h", g.files.header}, {g.name + ".c", g.files.source}};
 }
 
@@ -287,8 +289,11 @@ int codegen_command(const CodegenArgs& a) {
   if (a.lang != "c") throw SpecError("--lang", "only c is supported, got \"" + a.lang + "\"");
   if (a.out.empty()) throw SpecError("--out", "missing");
   std::vector<std::string> warnings;
-  report::write_output_files(a.out, codegen_files(load_spec_file(a.spec), a.type, a.allow_unstable, &warnings),
-                             a.overwrite);
+  std::string realization;
+  report::write_output_files(
+      a.out, codegen_files(load_spec_file(a.spec), a.type, a.allow_unstable, &warnings, &realization), a.overwrite);
+  // an RST says which realization runtime::derive chose and why (runtime/rst.hpp)
+  if (!realization.empty()) std::cout << "realization: " << realization << "\n";
   for (const std::string& w : warnings) std::cerr << "twodof: warning: " << w << "\n";
   return 0;
 }

@@ -60,7 +60,8 @@ std::vector<report::OutputFile> simulate_files(const DesignedSpec& d, const std:
 /// warnings (printed by the command on stderr) go to `warnings` when given.
 std::vector<report::OutputFile> codegen_files(const toml::table& spec, const std::string& type,
                                               bool allow_unstable,
-                                              std::vector<std::string>* warnings = nullptr);
+                                              std::vector<std::string>* warnings = nullptr,
+                                              std::string* realization = nullptr);
 
 int design_command(const DesignArgs& a);
 int analyze_command(const AnalyzeArgs& a);

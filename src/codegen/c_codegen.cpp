@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <regex>
 #include <sstream>
@@ -462,13 +463,36 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
     << "void " << N << "_set_auto(" << S << "* s) {\n  s->manual = 0;\n  apply_mode(s);\n  bounds(s);\n}\n\n"
     << "int " << N << "_manual(const " << S << "* s) {\n  return s->manual;\n}\n\n";
   c << api.fault(fl ? "s->xi" : "");
-  return {header_text(api, comment, types, fields, decls), api.source(comment, c.str())};
+  return {header_text(api, comment, types, fields, decls), api.source(comment, c.str()), {}};
 }
 
 // ---- Rst -----------------------------------------------------------------------------------
 // runtime::Rst (runtime/rst.hpp): transposed direct form with the observer-form anti-windup;
 // the coefficients live in the state (s->k) so that NAME_retune can swap them (runtime
 // apply_staged(u_applied), bumpless) and NAME_set_limits change the limits.
+
+// The realization runtime::derive picks for T, and the figure behind it (runtime/rst.hpp).
+struct RstRealization {
+  runtime::RstForm form;
+  runtime::RstConditioning cond;
+  double unit;  // rounding_unit<T>()
+};
+
+template <class T, int N>
+RstRealization rst_realization(const runtime::RstParams<N>& p) {
+  runtime::RstCoeffs<T, N> k;
+  require(runtime::derive(p, k));
+  return {k.form, runtime::rst_conditioning<N>(p), runtime::rounding_unit<T>()};
+}
+
+std::string rst_realization_text(const RstRealization& r) {
+  std::ostringstream o;
+  o << std::setprecision(3) << runtime::to_string(r.form) << " (kappa = " << r.cond.kappa << ", kappa u = " << r.cond.kappa * r.unit
+    << (r.cond.kappa * r.unit > runtime::kRstFormTolerance ? " > " : " <= ") << runtime::kRstFormTolerance;
+  if (r.form == runtime::RstForm::delta) o << "; step D = 2^" << r.cond.delta_exp;
+  o << ")";
+  return o.str();
+}
 
 template <class T, int N>
 CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& origin) {
@@ -490,12 +514,16 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   p.Ts = spec.Ts; p.u_min = spec.u_min; p.u_max = spec.u_max;
   p.y_full_scale = spec.y_full_scale; p.u_full_scale = spec.u_full_scale;
   p.anti_windup = spec.anti_windup;
+  p.form = spec.form;
   const auto k = derived<runtime::RstCoeffs<T, N>>(p);
   const Emitter& E = api.E;
   const std::string Ty = api.Ty, Nm = api.name, S = api.state(), Gt = api.gain_type(), N1 = std::to_string(N + 1);
   const bool fl = !E.fixed();
+  const bool delta = k.form == runtime::RstForm::delta;
+  const std::string realization = rst_realization_text(rst_realization<T, N>(p));
   const std::string what = "RST of order " + std::to_string(N) + "; anti-windup " +
-      (spec.anti_windup ? (spec.Ao.empty() ? "observer form, Ao = z^N" : "observer form, given Ao") : "off");
+      (spec.anti_windup ? (spec.Ao.empty() ? "observer form, Ao = z^N" : "observer form, given Ao") : "off") +
+      "; realization " + realization;
   const std::string api_lines =
       " * " + Nm + "_retune(&s, &k, u_a) swaps in new coefficients at a sample boundary, bumplessly at\n"
       " * rest (runtime::Rst::apply_staged); " + Nm + "_set_limits(&s, lo, hi) sets new limits (0: done,\n"
@@ -503,12 +531,17 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   const std::string comment = comment_block(Nm, noted(origin, what, spec.u_min, spec.u_max), "RST, R u = T r - S y (runtime::Rst)",
                                             E.ctype(), spec.Ts, spec.y_full_scale, spec.u_full_scale, api_lines);
   const std::string types =
-      "/* runtime::RstCoeffs: v = t[0] r + ms[0] y + p[0]; update: p[j-1] = p[j] + t[j] r + ms[j] y\n"
-      "   + mao[j] v + g[j] u_a (j = 1..N, p[N] = 0) */\n"
+      std::string(delta ? "/* runtime::RstCoeffs, delta form: v = t[0] r + ms[0] y + p[0]; update, e_w = u_a - v:\n"
+               "   p[j-1] += dl p[j] + t[j] r + ms[j] y + mao[j] v + g[j] e_w (j = 1..N, p[N] = 0) */\n"
+             : "/* runtime::RstCoeffs: v = t[0] r + ms[0] y + p[0]; update: p[j-1] = p[j] + t[j] r + ms[j] y\n"
+               "   + mao[j] v + g[j] u_a (j = 1..N, p[N] = 0) */\n") +
       "typedef struct {\n" + members(Gt, {"t[" + N1 + "]", "ms[" + N1 + "]", "mao[" + N1 + "]", "g[" + N1 + "]"}) +
-      members(Ty, {"u_min", "u_max"}) + "} " + Nm + "_coeffs;\n\n";
+      members(Ty, {"u_min", "u_max"}) +
+      (delta ? "  " + Gt + " dl;  /* the delta step D = 2^k */\n  " + Gt + " idl; /* 1/D */\n" : std::string()) +
+      "} " + Nm + "_coeffs;\n\n";
   const std::string fields = "  " + Nm + "_coeffs k; /* the coefficients in force */\n  " + Ty + " p[" + N1 +
-                             "]; /* partial sums; p[N] stays 0 */\n  " + Ty + " r;\n  " + Ty + " y;\n  " + Ty +
+                             (delta ? "]; /* the delta form's states x_1..x_N; p[N] stays 0 */\n  "
+                                    : "]; /* partial sums; p[N] stays 0 */\n  ") + Ty + " r;\n  " + Ty + " y;\n  " + Ty +
                              " v;\n  int fault;\n";
   const std::string decls = "extern const " + Nm + "_coeffs " + Nm + "_COEFFS;\n\n" + basic_decls(api) +
                             "void " + Nm + "_reset(" + S + "* s);\n"
@@ -530,7 +563,7 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   };
   c << "const " << Nm << "_coeffs " << Nm << "_COEFFS = {\n  " << list(k.t) << ",\n  " << list(k.ms)
     << ",\n  " << list(k.mao) << ",\n  " << list(k.g) << ",\n  " << E.value(k.u_min) << ", "
-    << E.value(k.u_max) << "\n};\n\n";
+    << E.value(k.u_max) << (delta ? ",\n  " + E.gain(k.dl) + ", " + E.gain(k.idl) : std::string()) << "\n};\n\n";
   c << "void " << Nm << "_reset(" << S << "* s) {\n  int i;\n  for (i = 0; i <= " << N << "; ++i) {\n    s->p[i] = "
     << E.zero() << ";\n  }\n  s->r = " << E.zero() << ";\n  s->y = " << E.zero() << ";\n  s->v = " << E.zero()
     << ";\n  s->fault = 0;\n}\n\n";
@@ -549,7 +582,19 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   }
   c << "  return u;\n}\n\n";
   c << api.update();
-  for (int j = 1; j <= N; ++j) {
+  if (delta && N > 0) c << "  const " << Ty << " ew = " << E.sub("u_applied", "s->v") << ";\n";
+  for (int j = 1; j <= N && delta; ++j) {
+    // runtime::Rst::update_delta(): x_j += the increment (no dl x_{N+1} at j = N)
+    const std::string J = std::to_string(j), x = "s->p[" + std::to_string(j - 1) + "]";
+    const std::string tr = E.mul("s->k.t[" + J + "]", "s->r");
+    c << "  " << x << " = "
+      << E.add(x, E.add(E.add(E.add(j < N ? E.add(E.mul("s->k.dl", "s->p[" + J + "]"), tr) : tr,
+                                          E.mul("s->k.ms[" + J + "]", "s->y")),
+                                    E.mul("s->k.mao[" + J + "]", "s->v")),
+                              E.mul("s->k.g[" + J + "]", "ew")))
+      << ";\n";
+  }
+  for (int j = 1; j <= N && !delta; ++j) {
     // runtime::Rst::update(): the last partial sum (j = N) does not add p[N] = 0
     const std::string J = std::to_string(j);
     const std::string tr = E.mul("s->k.t[" + J + "]", "s->r");
@@ -561,7 +606,8 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   if (N == 0) c << "  (void)s;\n  (void)u_applied;\n";
   c << "}\n\n";
   // retune: check, then the correction of runtime apply_staged(u_applied)
-  c << "static int check(const " << Nm << "_coeffs* k) {\n  int ok = 1;\n  int j;\n  for (j = 0; j <= " << N
+  // the delta form's check also reads the state: the step D in force must stay
+  c << "static int check(" << (delta ? "const " + S + "* s, " : std::string()) << "const " << Nm << "_coeffs* k) {\n  int ok = 1;\n  int j;\n  for (j = 0; j <= " << N
     << "; ++j) {\n";
   if (fl)
     c << "    if ((isfinite(k->t[j]) == 0) || (isfinite(k->ms[j]) == 0) || (isfinite(k->mao[j]) == 0) || "
@@ -570,10 +616,27 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
     c << "    if ((k->t[j].sh < 1) || (k->t[j].sh > 62) || (k->ms[j].sh < 1) || (k->ms[j].sh > 62) ||\n"
          "        (k->mao[j].sh < 1) || (k->mao[j].sh > 62) || (k->g[j].sh < 1) || (k->g[j].sh > 62)) {\n"
          "      ok = 0;\n    }\n";
-  c << "  }\n  if (!(k->u_min < k->u_max)) {\n    ok = 0;\n  }\n  return ok;\n}\n\n";
+  c << "  }\n  if (!(k->u_min < k->u_max)) {\n    ok = 0;\n  }\n";
+  if (delta)  // runtime::Rst::stage(): the delta step in force stays
+    c << (fl ? "  if (!(k->dl == s->k.dl)) {\n" : "  if ((k->dl.m != s->k.dl.m) || (k->dl.sh != s->k.dl.sh)) {\n")
+      << "    ok = 0;\n  }\n";
+  c << "  return ok;\n}\n\n";
   c << "int " << Nm << "_retune(" << S << "* s, const " << Nm << "_coeffs* k, " << Ty << " u_applied) {\n  int done = -1;\n"
-    << "  if (check(k) != 0) {\n";
-  if (N > 0) {
+    << "  if (check(" << (delta ? "s, " : "") << "k) != 0) {\n";
+  if (N > 0 && delta) {
+    // runtime::Rst::apply_delta_correction(): x_{j+1} += (q_j - q_j')/D, x_1 keeps v
+    const auto d = [&](const char* a, const std::string& x, const std::string& i) {
+      return E.sub(E.mul(std::string("s->k.") + a + "[" + i + "]", x), E.mul(std::string("k->") + a + "[" + i + "]", x));
+    };
+    c << "    if (" << Nm << "_fault(s) == 0) {\n      const " << Ty << " ew = " << E.sub("u_applied", "s->v") << ";\n";
+    if (N > 1)
+      c << "      int j;\n      for (j = 1; j < " << N << "; ++j) {\n        const " << Ty << " d = "
+        << E.add(E.add(d("t", "s->r", "j"), d("ms", "s->y", "j")), E.add(d("mao", "s->v", "j"), d("g", "ew", "j")))
+        << ";\n        s->p[j] = " << E.add("s->p[j]", E.mul("s->k.idl", "d")) << ";\n      }\n";
+    else
+      c << "      (void)ew;\n";
+    c << "      s->p[0] = " << E.add("s->p[0]", E.add(d("t", "s->r", "0"), d("ms", "s->y", "0"))) << ";\n    }\n";
+  } else if (N > 0) {
     const auto d = [&](const char* a, const char* x) {
       return E.sub(E.mul(std::string("k->") + a + "[i]", x), E.mul(std::string("s->k.") + a + "[i]", x));
     };
@@ -588,7 +651,7 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   c << "int " << Nm << "_set_limits(" << S << "* s, " << Ty << " u_min, " << Ty << " u_max) {\n  int done = -1;\n"
     << "  if (u_min < u_max) {\n    s->k.u_min = u_min;\n    s->k.u_max = u_max;\n    done = 0;\n  }\n  return done;\n}\n\n";
   c << api.fault(fl ? "s->p[0]" : "");
-  return {header_text(api, comment, types, fields, decls), api.source(comment, c.str())};
+  return {header_text(api, comment, types, fields, decls), api.source(comment, c.str()), realization};
 }
 
 // ---- switching PI --------------------------------------------------------------------------
@@ -665,7 +728,7 @@ CFiles switching_pi_files(const runtime::SwitchingPiParams& p, const Api& api, c
   // Q31 tests no finiteness, so without back-calculation the applied value goes unused
   if (E.fixed() && !back_calc) c << "\n  (void)u_applied;";
   c << "\n}\n\n" << api.fault("") << "\nint " << name << "_band(const " << api.state() << "* s) {\n  return s->gamma;\n}\n";
-  return {header_text(api, comment, "", fields, decls), api.source(comment, c.str())};
+  return {header_text(api, comment, "", fields, decls), api.source(comment, c.str()), {}};
 }
 
 // ---- Smith predictor -----------------------------------------------------------------------
@@ -772,7 +835,7 @@ CFiles smith_files(const SmithRuntimeParams& sp, const Api& api, const COrigin& 
   if (!E.fixed()) c << " else if (s->fault == 0) {\n    s->fault = 1; /* a non-finite applied value */\n  } else {\n"
                        "    /* faulted: the states hold */\n  }";
   c << "\n}\n\n" << api.fault("");
-  return {header_text(api, comment, "", fields, basic_decls(api)), api.source(comment, c.str())};
+  return {header_text(api, comment, "", fields, basic_decls(api)), api.source(comment, c.str()), {}};
 }
 
 template <class T, int N = 0>

@@ -141,12 +141,15 @@ codegen::RstRuntimeParams spec_of(const RstParams<3>& p, bool with_ao) {
   s.R.assign(p.R, p.R + 4); s.S.assign(p.S, p.S + 4); s.T.assign(p.T, p.T + 4);
   if (with_ao) s.Ao.assign(p.Ao, p.Ao + 4);
   s.Ts = p.Ts; s.u_min = p.u_min; s.u_max = p.u_max;
+  s.form = p.form;
   return s;
 }
 
+// Both realizations of runtime/rst.hpp, each forced (automatic picks one of them).
 template <class T>
-void check_rst(codegen::CType type) {
-  const RstParams<3> p = rst3();
+void check_rst(codegen::CType type, RstForm form) {
+  RstParams<3> p = rst3();
+  p.form = form;
   const auto f = codegen::generate_c(spec_of(p, true), type, "rst3", {"test", "none", ""});
   const bool q = type == codegen::CType::q31;
   const auto in = inputs(2000, !q, 23);
@@ -172,9 +175,15 @@ TEST(CCodegen, Pid2ClampingZohAndNoAntiWindup) {
   p.method = Discretization::backward; p.anti_windup = AntiWindup::none;
   check_pid<float>(p, codegen::CType::f32);
 }
-TEST(CCodegen, RstDoubleIdenticalToRuntime) { check_rst<double>(codegen::CType::f64); }
-TEST(CCodegen, RstFloatIdenticalToRuntime) { check_rst<float>(codegen::CType::f32); }
-TEST(CCodegen, RstQ31BitIdenticalToRuntime) { check_rst<Q31>(codegen::CType::q31); }
+TEST(CCodegen, RstDoubleIdenticalToRuntime) {
+  for (RstForm f : {RstForm::coefficient, RstForm::delta, RstForm::automatic}) check_rst<double>(codegen::CType::f64, f);
+}
+TEST(CCodegen, RstFloatIdenticalToRuntime) {
+  for (RstForm f : {RstForm::coefficient, RstForm::delta, RstForm::automatic}) check_rst<float>(codegen::CType::f32, f);
+}
+TEST(CCodegen, RstQ31BitIdenticalToRuntime) {
+  for (RstForm f : {RstForm::coefficient, RstForm::delta, RstForm::automatic}) check_rst<Q31>(codegen::CType::q31, f);
+}
 
 // A control-layer Rst (to_rst of a Pid2, degree 2), default Ao = z^2.
 TEST(CCodegen, RstFromToRst) {

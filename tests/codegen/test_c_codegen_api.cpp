@@ -236,12 +236,14 @@ codegen::RstRuntimeParams runtime_params_of(const RstParams<3>& p) {
   codegen::RstRuntimeParams s;
   s.R.assign(p.R, p.R + 4); s.S.assign(p.S, p.S + 4); s.T.assign(p.T, p.T + 4); s.Ao.assign(p.Ao, p.Ao + 4);
   s.Ts = p.Ts; s.u_min = p.u_min; s.u_max = p.u_max;
+  s.form = p.form;
   return s;
 }
 
 template <class T>
-void check_rst_api(codegen::CType type) {
-  const RstParams<3> p = rst_params(1.0), q = rst_params(1.2);
+void check_rst_api(codegen::CType type, RstForm form = RstForm::coefficient) {
+  RstParams<3> p = rst_params(1.0), q = rst_params(1.2);
+  p.form = q.form = form;
   const auto f = codegen::generate_c(runtime_params_of(p), type, "rst3", {"test", "none", ""});
   const auto f2 = codegen::generate_c(runtime_params_of(q), type, "rst3", {"test", "none", ""});
   const std::vector<Step> steps = script(false, type != codegen::CType::q31);
@@ -262,6 +264,9 @@ std::vector<std::pair<std::string, codegen::CFiles>> every_generated_file() {
     p.rate_max = 100.0; p.anti_windup = AntiWindup::clamping; p.method = Discretization::zoh;
     v.push_back({"pidc_" + ts, codegen::generate_c(p, t, "pidc_" + ts, {})});
     v.push_back({"rst_" + ts, codegen::generate_c(runtime_params_of(rst_params(1.0)), t, "rst_" + ts, {})});
+    RstParams<3> pd = rst_params(1.0);
+    pd.form = RstForm::delta;
+    v.push_back({"rstd_" + ts, codegen::generate_c(runtime_params_of(pd), t, "rstd_" + ts, {})});
     codegen::RstRuntimeParams r0;
     r0.R = {1.0}; r0.S = {0.5}; r0.T = {0.5}; r0.Ts = 0.1;
     v.push_back({"rst0_" + ts, codegen::generate_c(r0, t, "rst0_" + ts, {})});
@@ -292,9 +297,11 @@ TEST(CCodegenApi, Pid2WithRateLimitAndClamping) {
   check_pid_api<Q31>(p, codegen::CType::q31);
 }
 TEST(CCodegenApi, RstRetuneAndLimitsIdenticalToRuntime) {
-  check_rst_api<double>(codegen::CType::f64);
-  check_rst_api<float>(codegen::CType::f32);
-  check_rst_api<Q31>(codegen::CType::q31);
+  for (RstForm f : {RstForm::coefficient, RstForm::delta}) {
+    check_rst_api<double>(codegen::CType::f64, f);
+    check_rst_api<float>(codegen::CType::f32, f);
+    check_rst_api<Q31>(codegen::CType::q31, f);
+  }
 }
 
 // The generated files written into dir; their .c paths, space-separated.

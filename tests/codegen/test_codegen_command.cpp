@@ -5,11 +5,14 @@
 // sample for sample against the runtime.)
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "common/run_command.hpp"
+#include "twodof/control/to_rst.hpp"
+#include "twodof/design/linear_motor.hpp"
 
 namespace fs = std::filesystem;
 using twodof::testing::run_command;
@@ -175,6 +178,38 @@ u_max = 1.0
     const std::string c = twodof::testing::read_text_file(dir / "d" / "controller.c");
     EXPECT_NE(c.find("Design method: rst"), std::string::npos) << c.substr(0, 400);
     expect_compiles(dir / "d" / "controller.c");
+  }
+}
+
+// issue 15 sec. 2: the RST of the linear-motor design of examples/000_linear_motor_wc78.toml
+// at Ts = 5e-5 s (to_rst, tustin) in float is emitted in the delta form (its coefficient form
+// settles 0.32 % off, tests/runtime/test_rst_fast_sampling.cpp), in double in the coefficient
+// form; the header and stdout say which and why (kappa).
+TEST(CodegenCommand, RstRealizationChosenByConditioningAndReported) {
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
+  const twodof::Rst K = twodof::to_rst(twodof::linear_motor_design(78.0, 16.7, 33.0, 20.0).pid, 5e-5);
+  std::string spec = "[controller]\nform = \"rst\"\nTs = 5e-5\n";
+  for (const auto& [key, P] : {std::pair{"R", &K.R}, std::pair{"S", &K.S}, std::pair{"T", &K.T}}) {
+    spec += std::string(key) + " = [";
+    for (int i = P->degree(); i >= 0; --i) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.17g", P->coeff(i));
+      spec += std::string(b) + (i > 0 ? ", " : "]\n");
+    }
+  }
+  const fs::path file = write_spec(dir, spec);
+  for (const char* type : {"float", "double"}) {
+    const fs::path out = dir / type;
+    const auto r = run_command(cli() + " codegen " + file.string() + " --lang c --type " + type + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string h = twodof::testing::read_text_file(out / "controller.h");
+    const bool delta = std::string(type) == "float";
+    const std::string chosen = delta ? "realization delta (kappa = 1.55e+05" : "realization coefficient (kappa = 1.55e+05";
+    EXPECT_NE(h.find(chosen), std::string::npos) << h.substr(0, 900);
+    EXPECT_NE(r.out.find(delta ? "realization: delta (kappa" : "realization: coefficient (kappa"), std::string::npos) << r.out;
+    EXPECT_EQ(h.find(" dl;") != std::string::npos, delta) << "the delta step is a coefficient of the delta form only";
+    expect_compiles(out / "controller.c");
   }
 }
 

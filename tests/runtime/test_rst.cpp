@@ -182,7 +182,10 @@ TEST(RuntimeRst, FloatAndQ31DeviationFromDouble) {
     Cq.update(Q31::from_double(uq / 64.0));
   }
   std::printf("RST max |u - u_double|: float %.3g, Q31 %.3g\n", dev_f, dev_q);
-  // the direct form's poles at 1 and near 1 amplify rounding: float is much worse than Q31
-  EXPECT_LT(dev_f, 2e-2);  // measured 6.3e-3
-  EXPECT_LT(dev_q, 4e-4);  // measured 1.3e-4
+  // the coefficient form's poles at 1 and near 1 amplified rounding (float 6.3e-3, Q31 1.3e-4);
+  // both now run in the delta form (RstForm::automatic, runtime/rst.hpp)
+  EXPECT_EQ(Cf.coeffs().form, RstForm::delta);
+  EXPECT_EQ(Cq.coeffs().form, RstForm::delta);
+  EXPECT_LT(dev_f, 2e-5);  // measured 6.4e-6
+  EXPECT_LT(dev_q, 2e-5);  // measured 5.9e-6
 }

@@ -37,6 +37,7 @@
 #include "twodof/control/rst.hpp"
 #include "twodof/control/smith.hpp"
 #include "twodof/runtime/pid2.hpp"
+#include "twodof/runtime/rst.hpp"
 #include "twodof/runtime/smith.hpp"
 #include "twodof/runtime/switching_pi.hpp"
 
@@ -58,6 +59,9 @@ struct COrigin {
 struct CFiles {
   std::string header;  ///< NAME.h
   std::string source;  ///< NAME.c
+  /// Rst only: the realization chosen and its figure, one line, e.g. "delta (kappa = 1.55e+05,
+  /// kappa u = 0.0093 > 1e-06; step D = 2^-10)" (also in the header comment); empty otherwise.
+  std::string realization;
 };
 
 /// The shortest decimal C literal that reads back to exactly v (HUGE_VAL for infinities,
@@ -74,6 +78,9 @@ struct RstRuntimeParams {
   double u_min = -HUGE_VAL, u_max = HUGE_VAL;
   double y_full_scale = 1.0, u_full_scale = 1.0;  ///< Q31 only
   bool anti_windup = true;
+  /// The realization (runtime::RstForm): automatic picks the delta form where the coefficient
+  /// form's rounding (runtime::rst_conditioning) would cost more than 1e-6 relative.
+  runtime::RstForm form = runtime::RstForm::automatic;
 };
 
 /// The runtime's Smith tap form (runtime::SmithParams without its compile-time sizes):
