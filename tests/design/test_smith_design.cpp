@@ -313,9 +313,11 @@ TEST(SmithDesign, TwoDofRuntimeRunsTheDesign) {
 
 // The same loop in float and Q31 against double, with a load step of 0.1 at 50 s.  Q31:
 // y_full_scale = 2, u_full_scale = 4096 (the partial sums of G y, |G_i| up to ~2.3e3, fit).
-// A finding, not a goal: the floor eps cond is 48 in float (4.0e8 x 1.2e-7) and larger in Q31,
-// so this design's tap form -- and its equivalent RST, the former route -- are usable in double
-// only: both deviate by more than the signal (docs/papers.md 001 part 3, "Runtime").
+// The tap form's floor eps cond is 48 in float (4.0e8 x 1.2e-7) and larger in Q31: it deviates
+// by more than the signal (docs/papers.md 001 part 3, "Runtime").  The equivalent RST in
+// runtime::Rst runs in the delta form there (RstForm::automatic, runtime/rst.hpp), whose
+// coefficients near z = 1 keep their digits: float within 1e-5 of double (it was 97 in the
+// coefficient form), Q31 within 5e-2.
 TEST(SmithDesign, TwoDofRuntimeFloatAndQ31DeviationFromDouble) {
   const TwoDofCase c = two_dof_case();
   const SmithPredictor& p = c.s.predictor;
@@ -329,13 +331,17 @@ TEST(SmithDesign, TwoDofRuntimeFloatAndQ31DeviationFromDouble) {
   const LoopRun f = runtime_step<float>(p, F, 0.1), q = runtime_step<runtime::Q31>(p, Q, 0.1, 2.0, 4096.0);
   const LoopRun kf = runtime_step<float>(p, KF, 0.1), kq = runtime_step<runtime::Q31>(p, KQ, 0.1, 2.0, 4096.0);
   std::printf("2DOF Smith (001_smith_rst) max |u - u_double|: float %.3g, Q31 %.3g; max |y - y_double|: "
-              "float %.3g, Q31 %.3g (equivalent RST in runtime::Rst: float %.3g, Q31 %.3g)\n",
+              "float %.3g, Q31 %.3g (equivalent RST in runtime::Rst, %s form: float %.3g, Q31 %.3g)\n",
               max_diff(f.u, d.u), max_diff(q.u, d.u), max_diff(f.y, d.y), max_diff(q.y, d.y),
-              max_diff(kf.y, d.y), max_diff(kq.y, d.y));
+              runtime::to_string(KF.coeffs().form), max_diff(kf.y, d.y), max_diff(kq.y, d.y));
   EXPECT_GT(std::numeric_limits<float>::epsilon() * g_condition(c.s.taps), 1.0);
-  for (const LoopRun* x : {&f, &q, &kf, &kq}) EXPECT_GT(max_diff(x->y, d.y), 1.0);
+  for (const LoopRun* x : {&f, &q}) EXPECT_GT(max_diff(x->y, d.y), 1.0);
+  EXPECT_EQ(KF.coeffs().form, runtime::RstForm::delta);
+  EXPECT_EQ(KQ.coeffs().form, runtime::RstForm::delta);
+  EXPECT_LT(max_diff(kf.y, d.y), 1e-5);  // measured 8.9e-7
+  EXPECT_LT(max_diff(kq.y, d.y), 5e-2);  // measured 1.5e-2
   EXPECT_NEAR(d.y.back(), 1.0, 1e-3);  // double rejects the load
-  EXPECT_FALSE(F.fault() || Q.fault());
+  EXPECT_FALSE(F.fault() || Q.fault() || KF.fault() || KQ.fault());
 }
 
 // The point of the reference filter: the 2DOF predictor's step response has the RST design's
