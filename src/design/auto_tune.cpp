@@ -463,6 +463,8 @@ std::string tradeoff_key(const TransferFunction& plant, const AutoSpec& spec) {
   opt(spec.Tf);
   opt(spec.noise_gain);
   num(spec.overshoot);
+  opt(spec.b);
+  opt(spec.c);
   num(spec.Ts);
   return k;
 }
@@ -594,7 +596,14 @@ AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extr
   const double wc = v.wc > 0.0 && std::isfinite(v.wc) ? v.wc : v.w_Ms;
   const LoopResponses resp = loop_responses(plant, res.pid, spec.Ts, spec.discretization, wc);
   const bool pid = st.pid;
-  const WeightChoice w = choose_weights(resp, pid, spec.overshoot, 0.0, 1.0);
+  WeightChoice w = choose_weights(resp, pid, spec.overshoot, 0.0, 1.0);
+  const bool given = spec.b || (pid && spec.c);
+  if (given) {  // the person's weights; the other one stays the choice
+    w.b = spec.b.value_or(w.b);
+    w.c = pid ? spec.c.value_or(w.c) : 1.0;
+    w.metrics = setpoint_metrics(resp, w.b, w.c);
+    w.reaches_target = w.metrics.overshoot <= spec.overshoot;
+  }
   res.pid.b = w.b;
   res.pid.c = pid ? w.c : 1.0;
   res.achieved.iae_load = load_iae(resp);
@@ -603,6 +612,15 @@ AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extr
   res.achieved.iae_setpoint = w.metrics.iae;
   res.setpoint.reaches_target = w.reaches_target;
   if (extras == Extras::tradeoff_row) return res;
+  if (given) {
+    res.setpoint.criterion = std::string("setpoint weights given: b = ") + fmt(w.b, 4) +
+                             (pid ? ", c = " + fmt(w.c, 4) : std::string()) + "; overshoot " +
+                             fmt(w.metrics.overshoot) + " % against the target " + fmt(spec.overshoot) + " %";
+    if (!w.reaches_target)
+      res.warnings.push_back("the given setpoint weights overshoot " + fmt(w.metrics.overshoot) +
+                             " % (target " + fmt(spec.overshoot) + " %)");
+    return res;
+  }
   res.setpoint.criterion = std::string("minimum IAE of a unit setpoint step subject to overshoot <= ") +
                            fmt(spec.overshoot) + " %, " + (pid ? "b, c" : "b") + " in [0, 1]" +
                            (w.reaches_target ? "" : "; out of reach: the smallest overshoot instead");

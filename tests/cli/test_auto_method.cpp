@@ -85,6 +85,9 @@ TEST(AutoMethod, SpecErrorsNameTheField) {
   EXPECT_EQ(spec_error(kThirdOrder, "wcc = 1\n").rfind("design:", 0), 0u);
   EXPECT_EQ(spec_error(kThirdOrder, "Ts = 0.1\nwc = 50\n").rfind("design.wc:", 0), 0u);
   EXPECT_EQ(spec_error(kThirdOrder, "tradeoff = 1\n").rfind("design.tradeoff:", 0), 0u);
+  EXPECT_EQ(spec_error(kThirdOrder, "b = 4\n").rfind("design.b:", 0), 0u);
+  EXPECT_EQ(spec_error(kThirdOrder, "c = \"one\"\n").rfind("design.c:", 0), 0u);
+  EXPECT_EQ(spec_error(kThirdOrder, "controller = \"pi\"\nc = 0.5\n").rfind("design.c:", 0), 0u);
   // Problems of the design itself name the knob that fixes them.
   const std::string unbounded =
       spec_error("[plant]\nnum = [1.0]\nden = [1.0, 0.5, 0.1]\n", "tradeoff = false\n");

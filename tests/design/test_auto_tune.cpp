@@ -425,6 +425,37 @@ TEST(AutoTune, TradeoffRowsAreTheDesignsAndAreKeptByTheirInputs) {
   EXPECT_NEAR(p5.Tf, p5.Kd / p5.Kp / 5.0, 1e-12 * p5.Tf);  // Tf = Td/N
 }
 
+// Given setpoint weights (the tuner's b and c knobs) replace the choice and leave the feedback
+// alone; the overshoot stated is the one of the step response with them (stepinfo of the
+// continuous loop's Gyr); a weight not given is still the choice.
+TEST(AutoTune, GivenSetpointWeightsReplaceTheChoice) {
+  const TransferFunction P = tf({1.0}, {1.0, 3.0, 3.0, 1.0});
+  const AutoResult chosen = auto_tune(P, pid_spec());
+  AutoSpec s = pid_spec();
+  s.b = 0.9;
+  const AutoResult r = auto_tune(P, s);
+  EXPECT_EQ(r.pid.Kp, chosen.pid.Kp);
+  EXPECT_EQ(r.pid.Ki, chosen.pid.Ki);
+  EXPECT_EQ(r.pid.Kd, chosen.pid.Kd);
+  EXPECT_EQ(r.pid.b, 0.9);
+  EXPECT_EQ(r.pid.c, chosen.pid.c);
+  const double os = stepinfo(closed_loop(r.pid, P).Gyr).overshoot;
+  EXPECT_NEAR(r.achieved.overshoot, os, 0.05 + 0.02 * os);
+  EXPECT_GT(r.achieved.overshoot, chosen.achieved.overshoot);
+  EXPECT_EQ(r.setpoint.reaches_target, r.achieved.overshoot <= s.overshoot);
+  EXPECT_NE(r.setpoint.criterion.find("given"), std::string::npos) << r.setpoint.criterion;
+  EXPECT_FALSE(r.setpoint.reference_filter.has_value());
+  s.c = 0.0;
+  const AutoResult rc = auto_tune(P, s);
+  EXPECT_EQ(rc.pid.c, 0.0);
+  EXPECT_EQ(rc.pid.b, 0.9);
+  // the trade-off's rows use them too (and are kept apart from the chosen ones)
+  const AutoTradeoff t = auto_tradeoff(P, s);
+  ASSERT_FALSE(t.rows.empty());
+  for (const AutoTradeoffRow& row : t.rows) EXPECT_EQ(row.pid.b, 0.9) << row.Ms;
+  EXPECT_NE(auto_tradeoff(P, pid_spec()).rows.front().pid.b, 0.9);
+}
+
 TEST(AutoTune, Errors) {
   const TransferFunction P = tf({1.0}, {1.0, 1.0}).with_delay(1.0);
   AutoSpec s;

@@ -71,6 +71,10 @@ struct AutoSpec {
   std::optional<double> Tf;        ///< fixed derivative filter time constant [s]
   std::optional<double> noise_gain;  ///< ceiling on Kp + Kd/Tf
   double overshoot = 2.0;          ///< setpoint overshoot target [%]
+  /// Setpoint weights given (a tuner's knobs): used instead of the choice for the overshoot
+  /// target; a weight not given is still chosen (c is 1 for a PI).  No reference-filter form
+  /// is sought for given weights.
+  std::optional<double> b, c;
   double Ts = 0.0;                 ///< > 0: design for the sampled loop
   Method discretization = Method::tustin;  ///< how the runtime discretizes the Pid2 (Ts > 0)
 };

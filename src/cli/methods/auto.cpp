@@ -3,7 +3,8 @@
 //   controller = "pid" | "pi" (default pid); Ms (default 1.4), Mt (default: Ms, or none with
 //   focus = "disturbance"), pm [deg]; wc [rad/s]; focus = "balanced" | "disturbance" |
 //   "reference"; N (default 10) or Tf [s]; noise_gain (ceiling on Kp + Kd/Tf); overshoot
-//   (setpoint target [%], default 2); Ts [s] and discretization (the sampled loop as the
+//   (setpoint target [%], default 2); b, c (setpoint weights given instead of chosen for the
+//   overshoot target); Ts [s] and discretization (the sampled loop as the
 //   runtime runs it); tradeoff = true | false (the curve over Ms = 1.2 .. 2.0, default true).
 #include <cmath>
 #include <cstdio>
@@ -73,6 +74,14 @@ AutoSpec spec_fields(const toml::table& d) {
   if (d.contains("Tf")) s.Tf = positive_number(d, "Tf", "design");
   if (d.contains("noise_gain")) s.noise_gain = positive_number(d, "noise_gain", "design");
   s.overshoot = positive_number(d, "overshoot", "design", 2.0, true);
+  for (const char* key : {"b", "c"})
+    if (const auto w = optional_number(d, key, "design")) {
+      if (!(std::isfinite(*w) && *w >= -3.0 && *w <= 3.0))
+        throw SpecError(std::string("design.") + key, "must be a setpoint weight in [-3, 3], got " + std::to_string(*w));
+      if (key[0] == 'c' && s.controller == AutoController::pi)
+        throw SpecError("design.c", "a PI has no derivative weight (controller = \"pi\")");
+      (key[0] == 'b' ? s.b : s.c) = *w;
+    }
   s.Ts = positive_number(d, "Ts", "design", 0.0, true);
   if (const auto m = optional_string(d, "discretization", "design")) {
     if (*m == "tustin") s.discretization = Method::tustin;
@@ -118,7 +127,7 @@ json achieved_json(const AutoAchieved& a) {
 DesignOutcome design_auto(const toml::table& design, const PlantSpec& plant) {
   reject_unknown_keys(design,
                       {"method", "controller", "Ms", "Mt", "pm", "wc", "focus", "N", "Tf",
-                       "noise_gain", "overshoot", "Ts", "discretization", "tradeoff"},
+                       "noise_gain", "overshoot", "b", "c", "Ts", "discretization", "tradeoff"},
                       "design");
   const AutoSpec s = spec_fields(design);
   const bool want_tradeoff = bool_field(design, "tradeoff", true);

@@ -375,6 +375,12 @@ TEST(TuneBrowser, EveryTunableMethodsKnobsDesignAsTheCommandLine) {
     measure(page, e.file.substr(0, e.file.size() - 5), e.knob, e.positions);
     EXPECT_NE(page.state("last.design"), before);
     EXPECT_TRUE(page.state("good.design").contains(e.knob));  // the knob is in the SPEC now
+    if (e.method == "auto") {  // the setpoint weight knob: given instead of chosen
+      page.type_number("b", "0.8");
+      EXPECT_EQ(page.state("good.design.b"), 0.8);
+      EXPECT_EQ(page.state("last.design.pid2.b"), 0.8);
+      EXPECT_EQ(page.eval("document.getElementById('status').textContent"), "");
+    }
     save_and_check(page, dir, e.file.substr(0, e.file.size() - 5) + "_tuned.toml");
     expect_no_console_errors(page, 0);
   }
