@@ -81,14 +81,14 @@ BENCHMARK(BM_AutoLightlyDamped)->Unit(benchmark::kMillisecond);
 void BM_AutoTradeoffOrder10Delay(benchmark::State& state) {
   const TransferFunction P = order10();
   const AutoSpec s = spec_of(1);
-  for (auto _ : state) benchmark::DoNotOptimize(auto_tradeoff(P, s).rows.size());
+  for (auto _ : state) benchmark::DoNotOptimize(compute_auto_tradeoff(P, s).rows.size());
 }
 BENCHMARK(BM_AutoTradeoffOrder10Delay)->Unit(benchmark::kMillisecond);
 
 void BM_AutoTradeoffFopdt(benchmark::State& state) {
   const TransferFunction P = tf({1.0}, {1.0, 1.0}).with_delay(1.0);
   const AutoSpec s = spec_of(1);
-  for (auto _ : state) benchmark::DoNotOptimize(auto_tradeoff(P, s).rows.size());
+  for (auto _ : state) benchmark::DoNotOptimize(compute_auto_tradeoff(P, s).rows.size());
 }
 BENCHMARK(BM_AutoTradeoffFopdt)->Unit(benchmark::kMillisecond);
 

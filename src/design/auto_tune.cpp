@@ -469,31 +469,6 @@ std::string tradeoff_key(const TransferFunction& plant, const AutoSpec& spec) {
   return k;
 }
 
-AutoTradeoff compute_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
-  AutoTradeoff out;
-  for (int i = 0; i <= 8; ++i) {
-    AutoSpec s = spec;
-    s.Ms = 1.2 + 0.1 * i;
-    s.Ms_given = true;
-    s.pm_deg.reset();
-    s.wc.reset();
-    s.wc = spec.wc;
-    try {
-      const AutoResult r = auto_design(plant, s, Extras::tradeoff_row);
-      AutoTradeoffRow row;
-      row.Ms = s.Ms;
-      row.pid = r.pid;
-      row.iae_load = r.achieved.iae_load;
-      row.overshoot = r.achieved.overshoot;
-      row.max_abs_u = r.achieved.max_abs_u;
-      out.rows.push_back(row);
-    } catch (const std::domain_error&) {
-      out.unreachable.push_back(s.Ms);
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 AutoResult auto_tune(const TransferFunction& plant, const AutoSpec& spec) {
@@ -682,6 +657,32 @@ AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extr
 
 }  // namespace
 
+AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
+  AutoTradeoff out;
+  for (int i = 0; i <= 8; ++i) {
+    AutoSpec s = spec;
+    s.Ms = 1.2 + 0.1 * i;
+    s.Ms_given = true;
+    s.pm_deg.reset();
+    s.wc.reset();
+    s.wc = spec.wc;
+    try {
+      const AutoResult r = auto_design(plant, s, Extras::tradeoff_row);
+      AutoTradeoffRow row;
+      row.Ms = s.Ms;
+      row.pid = r.pid;
+      row.iae_load = r.achieved.iae_load;
+      row.overshoot = r.achieved.overshoot;
+      row.max_abs_u = r.achieved.max_abs_u;
+      out.rows.push_back(row);
+    } catch (const std::domain_error&) {
+      out.unreachable.push_back(s.Ms);
+    }
+  }
+  return out;
+}
+
+
 // A tuner (`twodof tune`) redesigns on every move of a knob, and the trade-off, nine designs,
 // does not depend on the Ms a person drags: the last few trade-offs are kept by their inputs
 // (tradeoff_key).  The rows are a pure function of those inputs, so a kept one is exactly
@@ -699,7 +700,7 @@ AutoTradeoff auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) 
         return it->second;
       }
   }
-  AutoTradeoff out = compute_tradeoff(plant, spec);
+  AutoTradeoff out = compute_auto_tradeoff(plant, spec);
   const std::lock_guard<std::mutex> lock(mutex);
   kept.emplace_front(key, out);
   if (kept.size() > kKept) kept.pop_back();

@@ -413,9 +413,18 @@ TEST(AutoTune, TradeoffRowsAreTheDesignsAndAreKeptByTheirInputs) {
   EXPECT_TRUE(auto_tune(P, spec).setpoint.reference_filter.has_value());
   AutoSpec other_ms = spec;
   other_ms.Ms = 1.7;
-  const AutoTradeoff t2 = auto_tradeoff(P, other_ms);
+  const AutoTradeoff t2 = auto_tradeoff(P, other_ms);  // kept
+  const AutoTradeoff fresh = compute_auto_tradeoff(P, other_ms);
   ASSERT_EQ(t2.rows.size(), t.rows.size());
-  for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_EQ(t2.rows[i].pid.Ki, t.rows[i].pid.Ki);
+  ASSERT_EQ(fresh.rows.size(), t.rows.size());
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    EXPECT_EQ(t2.rows[i].pid.Ki, t.rows[i].pid.Ki);
+    EXPECT_EQ(fresh.rows[i].pid.Kp, t2.rows[i].pid.Kp);
+    EXPECT_EQ(fresh.rows[i].pid.Ki, t2.rows[i].pid.Ki);
+    EXPECT_EQ(fresh.rows[i].pid.b, t2.rows[i].pid.b);
+    EXPECT_EQ(fresh.rows[i].iae_load, t2.rows[i].iae_load);
+  }
+  EXPECT_EQ(fresh.unreachable, t2.unreachable);
   AutoSpec other_n = spec;
   other_n.N = 5.0;
   const AutoTradeoff t3 = auto_tradeoff(P, other_n);

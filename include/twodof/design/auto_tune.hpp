@@ -138,6 +138,10 @@ struct AutoTradeoff {
   std::vector<AutoTradeoffRow> rows;
   std::vector<double> unreachable;
 };
+/// The last 8 trade-offs are kept by their inputs (the plant and the spec but Ms and pm, which
+/// each row sets): a tuner dragging Ms gets the same rows without nine designs.
 AutoTradeoff auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec = {});
+/// The same rows, always computed (what auto_tradeoff keeps; bench/bench_auto.cpp times this).
+AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec = {});
 
 }  // namespace twodof
