@@ -18,7 +18,10 @@ namespace twodof {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
+/// The default bandwidth limit w_max in units of the plant's w_P (see PiRegionBox).
+constexpr double kBandwidthFactor = 4.0;
 
 std::string num_str(double v) {
   std::ostringstream os;
@@ -354,25 +357,39 @@ bool better(double einf, double e2, double best_einf, double best_e2) {
 }
 
 /// Compass (pattern) search on (Kwp, Ki) from x0 with initial step h down to h_min.
-/// f returns (primary, secondary); lexicographic minimization with `better`.
+/// f returns (primary, secondary); lexicographic minimization with `better`.  At most
+/// kMaxEvaluations evaluations (a guard: *exhausted is set when they ran out).
 template <class F>
-std::array<double, 2> pattern_search(F f, std::array<double, 2> x, double h, double h_min) {
+std::array<double, 2> pattern_search(F f, std::array<double, 2> x, double h, double h_min,
+                                     bool* exhausted) {
+  constexpr int kMaxEvaluations = 20000;
+  int evaluations = 1;
+  const double h_start = h;
   auto fx = f(x[0], x[1]);
   while (h > h_min) {
+    if (evaluations > kMaxEvaluations) {
+      *exhausted = true;
+      break;
+    }
+    evaluations += 8;
     bool moved = false;
     static constexpr int dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
                                        {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
     for (const auto& d : dirs) {
       const std::array<double, 2> y{x[0] + h * d[0], x[1] + h * d[1]};
       const auto fy = f(y[0], y[1]);
-      if (better(fy.first, fy.second, fx.first, fx.second)) {
+      // `better` with the primary never rising: its tie tolerance alone is not transitive
+      // (a primary creeping up within it while the secondary falls can cycle).
+      if (better(fy.first, fy.second, fx.first, fx.second) && fy.first <= fx.first) {
         x = y;
         fx = fy;
         moved = true;
         break;
       }
     }
-    if (!moved) h *= 0.5;
+    // A success widens the step again (up to the start's): an optimum on a curved edge of
+    // the admissible set is followed along it in a few steps, not in steps of h_min.
+    h = moved ? std::min(2.0 * h, h_start) : 0.5 * h;
   }
   return x;
 }
@@ -438,36 +455,75 @@ bool h2hinf_stable(const TransferFunction& P, double Kwp, double Ki) {
   return routh_hurwitz(dc.data(), static_cast<int>(dc.size()) - 1);
 }
 
-PiRegionBox h2hinf_region_box(const TransferFunction& P) {
+double h2hinf_plant_frequency_scale(const TransferFunction& P) {
+  double wP = 0.0;
+  for (const auto& z : P.poles()) wP = std::max(wP, std::abs(z));
+  for (const auto& z : P.zeros()) wP = std::max(wP, std::abs(z));
+  if (wP > 0.0) return wP;
+  // k/s^m: no dynamics but the integrators; the frequency where |P(jw)| = |k|/w^m = 1.
+  const int m = P.den().degree() - P.num().degree();
+  return std::pow(std::abs(P.num().leading() / P.den().leading()), 1.0 / std::max(1, m));
+}
+
+PiRegionBox h2hinf_region_box(const TransferFunction& P, double max_bandwidth) {
   const Problem pr = make_problem(P, P, 1.0, 1.0);
-  // D-decomposition (eq 15): dc(jw) = 0  <=>  Kwp jw + Ki = -jw d0(jw)/n(jw).  The stable
-  // region lies in Ki > 0 (dc(0) = n(0) Ki) and inside the curve's extent.  Scan w on a
-  // log grid spanning the plant's roots.
-  double wmax = 1.0;
-  for (const auto& z : P.poles()) wmax = std::max(wmax, std::abs(z));
-  for (const auto& z : P.zeros()) wmax = std::max(wmax, std::abs(z));
-  PiRegionBox box{kInf, -kInf, 0.0};
-  bool any = false;
+  if (!std::isfinite(max_bandwidth) || max_bandwidth < 0.0) {
+    throw std::invalid_argument("max_bandwidth: must be finite and > 0 (or 0 for 4 times the "
+                                "plant's fastest pole or zero), got " + num_str(max_bandwidth));
+  }
+  PiRegionBox box;
+  const double wP = h2hinf_plant_frequency_scale(P);
+  box.w_max = max_bandwidth > 0.0 ? max_bandwidth : kBandwidthFactor * wP;
+  box.Kmax = 1.0 / std::abs(P(cd(0.0, box.w_max)));
+  auto stable = [&](double kwp, double ki) {
+    if (!(ki > 0.0)) return false;
+    const std::vector<double> dc = pr.dc(kwp, ki);
+    return routh_hurwitz(dc.data(), static_cast<int>(dc.size()) - 1);
+  };
+  // A point of the D-decomposition curve bounds the region only when gains next to it are
+  // stable: the curve also has branches that bound nothing (1/(s + 1)^8 has Ki > 0 on it up
+  // to Ki = 1e30 at high w, far from its region 0 < Ki < 0.31).
+  // The neighbours tried include diagonal ones for the region's corners on Ki = 0 (the
+  // paper's (-4, 0) and (36, 0), where it narrows to a cusp).
+  auto on_boundary = [&](double kwp, double ki) {
+    const double d = 1e-6 * (std::abs(kwp) + std::abs(ki) + 1e-3);
+    static constexpr double dirs[8][2] = {{1, 0},  {-1, 0},  {0, 1},    {0, -1},
+                                          {1, 1},  {-1, 1},  {1, 0.1},  {-1, 0.1}};
+    for (const auto& u : dirs)
+      if (stable(kwp + d * u[0], ki + d * u[1])) return true;
+    return false;
+  };
+  double Kwp_min = kInf, Kwp_max = -kInf, Ki_max = 0.0;
+  bool any = false, beyond = false;
+  auto include = [&](double kwp, double ki, bool on_limit = false) {
+    if (!on_limit && !box.within_limit(kwp, ki)) {  // a boundary of stable gains beyond it
+      beyond = true;
+      return;
+    }
+    Kwp_min = std::min(Kwp_min, kwp);
+    Kwp_max = std::max(Kwp_max, kwp);
+    Ki_max = std::max(Ki_max, ki);
+    any = true;
+  };
+  // D-decomposition (eq 15): dc(jw) = 0  <=>  Kwp jw + Ki = -jw d0(jw)/n(jw): the region's
+  // boundary for w > 0 (dc(0) = n(0) Ki gives the line Ki = 0).  Scanned on a log grid of 8
+  // decades around the plant's and the limit's frequencies.
+  const double w_top = std::max(std::max(wP, box.w_max), 1.0);
   constexpr int K = 20001;
   double prev_ki = 0.0, prev_kwp = 0.0;
   bool have_prev = false;
-  auto include = [&](double kwp, double ki) {
-    box.Kwp_min = std::min(box.Kwp_min, kwp);
-    box.Kwp_max = std::max(box.Kwp_max, kwp);
-    box.Ki_max = std::max(box.Ki_max, ki);
-    any = true;
-  };
   for (int k = 0; k < K; ++k) {
-    const double w = 1e-4 * wmax * std::pow(1e8, static_cast<double>(k) / (K - 1));
+    const double w = 1e-4 * w_top * std::pow(1e8, static_cast<double>(k) / (K - 1));
     const cd s(0.0, w);
     const cd v = -s * eval_asc(pr.d0, s) / eval_asc(pr.n, s);
     const double ki = v.real(), kwp = v.imag() / w;
     if (!std::isfinite(ki) || !std::isfinite(kwp)) continue;
-    if (ki >= 0.0) include(kwp, ki);
-    // Where the curve crosses Ki = 0, include the crossing itself (linear interpolation).
+    if (ki >= 0.0 && on_boundary(kwp, ki)) include(kwp, ki);
+    // Where the curve crosses Ki = 0, the crossing itself (linear interpolation).
     if (have_prev && (ki >= 0.0) != (prev_ki >= 0.0)) {
       const double t = prev_ki / (prev_ki - ki);
-      include(prev_kwp + t * (kwp - prev_kwp), 0.0);
+      const double kc = prev_kwp + t * (kwp - prev_kwp);
+      if (on_boundary(kc, 0.0)) include(kc, 0.0);
     }
     prev_ki = ki;
     prev_kwp = kwp;
@@ -475,9 +531,31 @@ PiRegionBox h2hinf_region_box(const TransferFunction& P) {
   }
   // The w -> 0 end of the curve: Kwp -> -d0(0)/n(0) (the line Ki = 0 meets it there).
   const double kwp0 = -pr.d0[0] / pr.n[0];
-  box.Kwp_min = std::min(box.Kwp_min, kwp0);
-  box.Kwp_max = std::max(box.Kwp_max, kwp0);
-  if (!any || !(box.Ki_max > 0.0) || !(box.Kwp_max > box.Kwp_min)) {
+  if (on_boundary(kwp0, 0.0)) include(kwp0, 0.0);
+  // The limit's own edge, Kwp = Kmax cos t, Ki = w_max Kmax sin t: where it has stable gains,
+  // it bounds the part of the region that is searched, and the limit cuts the region.
+  constexpr int M = 2001;
+  for (int k = 1; k < M - 1; ++k) {
+    const double t = kPi * static_cast<double>(k) / (M - 1);
+    const double kwp = box.Kmax * std::cos(t), ki = box.w_max * box.Kmax * std::sin(t);
+    if (stable(kwp, ki)) {  // (its ends at Ki -> 0, t -> 0 and pi: the nearest samples)
+      box.limited = true;
+      include(kwp, ki, true);
+    }
+  }
+  if (!any) {
+    if (beyond) {
+      throw std::invalid_argument(
+          "max_bandwidth: no stabilizing PI has its loop gain |P (Kwp + Ki/s)| <= 1 at w_max = " +
+          num_str(box.w_max) + " rad/s (the plant needs a faster loop): raise max_bandwidth");
+    }
+    throw std::invalid_argument(
+        "P: no PI gains (Kwp, Ki) stabilize the loop: the Routh-Hurwitz region is empty");
+  }
+  box.Kwp_min = Kwp_min;
+  box.Kwp_max = Kwp_max;
+  box.Ki_max = Ki_max;
+  if (!(box.Ki_max > 0.0) || !(box.Kwp_max > box.Kwp_min)) {
     throw std::invalid_argument(
         "P: no PI gains (Kwp, Ki) stabilize the loop: the Routh-Hurwitz region is empty");
   }
@@ -497,7 +575,21 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
     throw std::invalid_argument("resolution: must be positive, got " + num_str(opt.resolution));
   }
   H2HinfPiResult res;
-  res.region = h2hinf_region_box(P);
+  res.region = h2hinf_region_box(P, opt.max_bandwidth);
+  const PiRegionBox& box = res.region;
+  // The searched gains: stabilizing (E2Kernel::at) and within the bandwidth limit.
+  auto searched = [&](double Kwp, double Ki) { return Ki > 0.0 && box.within_limit(Kwp, Ki); };
+  if (box.limited) {
+    res.warnings.push_back(
+        "h2hinf-pi: the stabilizing gains reach beyond the bandwidth limit (E2 keeps falling "
+        "towards faster loops), so the search covers only loops with gain |P (Kwp + Ki/s)| <= 1 "
+        "at w_max = " + num_str(box.w_max) + " rad/s (" +
+        (opt.max_bandwidth > 0.0 ? std::string("max_bandwidth")
+                                 : "4 times the plant's fastest pole or zero; max_bandwidth "
+                                   "sets it") +
+        "): " + num_str(box.Kwp_min) + " < Kwp < " +
+        num_str(box.Kwp_max) + ", 0 < Ki < " + num_str(box.Ki_max));
+  }
   const double h = opt.resolution;
   const long i_lo = static_cast<long>(std::floor(res.region.Kwp_min / h)) + 1;
   const long i_hi = static_cast<long>(std::ceil(res.region.Kwp_max / h)) - 1;
@@ -506,6 +598,13 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
   if (npts > 1e7) {
     throw std::invalid_argument("resolution: " + num_str(h) + " gives " + num_str(npts) +
                                 " grid points over the stability region (limit 1e7)");
+  }
+  if (box.Kwp_max - box.Kwp_min < 10.0 * h || box.Ki_max < 10.0 * h) {
+    res.warnings.push_back(
+        "h2hinf-pi: the stability region spans only " + num_str(box.Kwp_min) + " < Kwp < " +
+        num_str(box.Kwp_max) + ", 0 < Ki < " + num_str(box.Ki_max) +
+        ", fewer than 10 steps of the grid (resolution " + num_str(h) +
+        ") in one of them: a finer resolution resolves it better");
   }
   auto report = [&](double f) {
     if (opt.progress) opt.progress(std::clamp(f, 0.0, 1.0));
@@ -526,6 +625,7 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
     const double Kwp = static_cast<double>(i) * h;
     for (long j = 1; j <= j_hi; ++j) {
       const double Ki = static_cast<double>(j) * h;
+      if (!searched(Kwp, Ki)) continue;
       const Quad q = e2k.at(Kwp, Ki);
       if (!std::isfinite(q.c0)) continue;
       const double Kg = std::round(q.vertex() / h) * h;
@@ -539,10 +639,15 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
     }
     report(0.5 * static_cast<double>(i - i_lo + 1) / static_cast<double>(i_hi - i_lo + 1));
   }
-  if (pts.empty()) {
-    throw std::invalid_argument("P: no grid point (Kwp, Ki) of step " + num_str(h) +
-                                " stabilizes the loop: the Routh-Hurwitz region is empty (or "
-                                "thinner than the resolution)");
+  if (pts.empty()) {  // the region is not empty (h2hinf_region_box), but thin or cut off
+    throw std::invalid_argument(
+        std::string(box.limited ? "max_bandwidth" : "resolution") + ": no grid point (Kwp, Ki) "
+        "of step " + num_str(h) + " stabilizes the loop" +
+        (box.limited ? " within the bandwidth limit w_max = " + num_str(box.w_max) +
+                           " rad/s: the stabilizing gains lie beyond it; raise max_bandwidth "
+                           "(or refine the resolution)"
+                     : ": the stability region is thinner than the grid step; refine the "
+                       "resolution"));
   }
   res.E2_min_grid = best_e2;
 
@@ -605,13 +710,25 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
   // Refinement off the grid: the exact minimum of E2, then of Einf per alpha.
   if (opt.refine) {
     E2Kernel ek(pr);
-    auto e2_at = [&](double Kwp, double Ki) -> std::pair<double, double> {
+    // The searches run on the plane, each point taken radially onto the bandwidth limit's
+    // ellipse when beyond it: an optimum on the limit is then approached along a continuous
+    // function, where a wall (infinity beyond the limit) would make the compass search creep
+    // along the curved edge in steps of 1e-7.
+    auto onto_limit = [&](std::array<double, 2> x) {
+      const double r = std::hypot(x[0], x[1] / box.w_max) / box.Kmax;
+      if (r > 1.0) x = {x[0] * (1.0 - 1e-12) / r, x[1] * (1.0 - 1e-12) / r};
+      return x;
+    };
+    bool exhausted = false;
+    auto e2_at = [&](double kwp, double ki) -> std::pair<double, double> {
+      const auto [Kwp, Ki] = onto_limit({kwp, ki});
+      if (!searched(Kwp, Ki)) return {kInf, kInf};
       const Quad q = ek.at(Kwp, Ki);
       if (!std::isfinite(q.c0)) return {kInf, kInf};
       return {ek.direct(q.vertex(), Kwp, Ki), 0.0};
     };
     const Point& p0 = pts[best_idx];
-    const auto xm = pattern_search(e2_at, {p0.Kwp, p0.Ki}, h, 1e-7);
+    const auto xm = onto_limit(pattern_search(e2_at, {p0.Kwp, p0.Ki}, h, 1e-7, &exhausted));
     const Quad qm = ek.at(xm[0], xm[1]);
     res.E2_min_exact = ek.direct(qm.vertex(), xm[0], xm[1]);
     for (std::size_t ia = 0; ia < res.grid.size(); ++ia) {
@@ -623,7 +740,9 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
         if (lo <= 0.0 && hi >= 0.0) return 0.0;
         return lo > 0.0 ? lo : hi;
       };
-      auto f = [&](double Kwp, double Ki) -> std::pair<double, double> {
+      auto f = [&](double kwp, double ki) -> std::pair<double, double> {
+        const auto [Kwp, Ki] = onto_limit({kwp, ki});
+        if (!searched(Kwp, Ki)) return {kInf, kInf};
         const Quad q = ek.at(Kwp, Ki);
         if (!std::isfinite(q.c0)) return {kInf, kInf};
         const double K = kup_for(q);
@@ -641,7 +760,7 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
         const auto fm = f(xm[0], xm[1]);
         if (better(fg.first, fg.second, fm.first, fm.second))
           x = {res.grid[ia].gains.Kwp, res.grid[ia].gains.Ki};
-        x = pattern_search(f, x, h, 1e-6);
+        x = onto_limit(pattern_search(f, x, h, 1e-6, &exhausted));
       }
       const Quad q = ek.at(x[0], x[1]);
       const double K = alpha > 0.0 ? kup_for(q) : q.vertex();
@@ -650,6 +769,11 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
       row.Einf = einf_exact(pr, row.gains);
       res.exact.push_back(row);
       report(0.8 + 0.2 * static_cast<double>(ia + 1) / static_cast<double>(res.grid.size()));
+    }
+    if (exhausted) {
+      res.warnings.push_back("h2hinf-pi: the refinement off the grid stopped at its evaluation "
+                             "limit before reaching a step of 1e-6: the exact rows may be off "
+                             "by more than that");
     }
   } else {
     res.E2_min_exact = res.E2_min_grid;

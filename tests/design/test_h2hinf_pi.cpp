@@ -93,6 +93,88 @@ TEST(H2HinfPi, SpectralFactorIdentity) {
   }
 }
 
+// Issue 10: 1/(s + 1) and 1/(s - 1) got "the Routh-Hurwitz region is empty" and
+// 1/(s (0.5 s + 1)) "8e+18 grid points": their regions (dc = s^2 + (1 + Kwp) s + Ki,
+// s^2 + (Kwp - 1) s + Ki, s^3 + 2 s^2 + 2 Kwp s + 2 Ki by Routh: Kwp > -1; Kwp > 1;
+// 0 < Ki < 2 Kwp, all with Ki > 0) are unbounded.  The search is limited to
+// Kwp^2 + (Ki/w_max)^2 <= Kmax^2, Kmax = 1/|P(j w_max)|, w_max = 4 w_P (w_P = 1, 1, 2):
+//  * 1/(s + 1): Kmax = |4j + 1| = sqrt(17); the box -1 < Kwp < sqrt(17), Ki up to the
+//    ellipse's top w_max Kmax = 4 sqrt(17) (at Kwp = 0 > -1);
+//  * 1/(s - 1): Kmax = sqrt(17); Kwp > 1 cuts the ellipse's top at Ki = 4 sqrt(17 - 1) = 16;
+//  * 1/(s (0.5 s + 1)) = 2/(s (s + 2)): Kmax = 8 |8j + 2|/2 = 4 sqrt(68); Ki = 2 Kwp meets the
+//    ellipse at Kwp^2 (1 + 4/64) = Kmax^2, Kwp = 32, Ki = 64.
+TEST(H2HinfPi, UnboundedRegionsAreSearchedWithinTheBandwidthLimit) {
+  struct Case {
+    TransferFunction P;
+    double w_max, Kmax, Kwp_min, Kwp_max, Ki_max;
+  };
+  const double r17 = std::sqrt(17.0);
+  const Case cases[] = {
+      {tf({1.0}, {1.0, 1.0}), 4.0, r17, -1.0, r17, 4.0 * r17},
+      {tf({1.0}, {1.0, -1.0}), 4.0, r17, 1.0, r17, 16.0},
+      {tf({1.0}, {0.5, 1.0, 0.0}), 8.0, 4.0 * std::sqrt(68.0), 0.0, 4.0 * std::sqrt(68.0), 64.0},
+  };
+  for (const Case& c : cases) {
+    const PiRegionBox box = h2hinf_region_box(c.P);
+    EXPECT_TRUE(box.limited);
+    EXPECT_NEAR(box.w_max, c.w_max, 1e-12);
+    EXPECT_NEAR(box.Kmax, c.Kmax, 1e-12 * c.Kmax);
+    EXPECT_NEAR(box.Kwp_min, c.Kwp_min, 1e-4);
+    EXPECT_NEAR(box.Kwp_max, c.Kwp_max, 1e-4 * c.Kwp_max);
+    EXPECT_NEAR(box.Ki_max, c.Ki_max, 1e-4 * c.Ki_max);
+    H2HinfPiOptions o;
+    o.alphas = {0.0, 0.2, 0.5, 1.0};
+    o.resolution = 0.25;
+    const H2HinfPiResult r = h2hinf_pi(c.P, c.P, o);
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings[0].find("bandwidth limit"), std::string::npos) << r.warnings[0];
+    EXPECT_NE(r.warnings[0].find("w_max = " + std::to_string(static_cast<int>(c.w_max))),
+              std::string::npos) << r.warnings[0];
+    for (const auto* rows : {&r.grid, &r.exact}) {
+      for (const TradeoffRow& row : *rows) {
+        // Stabilizing: the roots of dc = s d0 + n (Kwp s + Ki) (the lti layer's, not Routh).
+        const Polynomial dc = Polynomial({1.0, 0.0}) * c.P.den() +
+                              c.P.num() * Polynomial({row.gains.Kwp, row.gains.Ki});
+        for (const auto& z : dc.roots()) EXPECT_LT(z.real(), 0.0) << row.alpha;
+        // Within the limit: the loop gain at w_max is at most 1.
+        const std::complex<double> jw(0.0, c.w_max);
+        EXPECT_LE(std::abs(c.P(jw) * (row.gains.Kwp + row.gains.Ki / jw)), 1.0 + 1e-9) << row.alpha;
+        EXPECT_TRUE(std::isfinite(row.E2) && std::isfinite(row.Einf));
+      }
+    }
+    EXPECT_TRUE(std::isfinite(r.controller.Kp));
+  }
+  // max_bandwidth sets w_max; a bounded region inside the limit is not limited.
+  EXPECT_DOUBLE_EQ(h2hinf_region_box(tf({1.0}, {1.0, 1.0}), 2.0).w_max, 2.0);
+  EXPECT_FALSE(h2hinf_region_box(plant()).limited);
+  EXPECT_NE(error_of([] { h2hinf_region_box(tf({1.0}, {1.0, 1.0}), -1.0); }).find("max_bandwidth"),
+            std::string::npos);
+  // 1/((s - 1)(s + 10)) needs Kwp > 10 (dc = s^3 + 9 s^2 + (Kwp - 10) s + Ki); at
+  // max_bandwidth = 0.1 the limit leaves Kwp < |(0.1j - 1)(0.1j + 10)| = 10.05: no grid point.
+  H2HinfPiOptions o;
+  o.max_bandwidth = 0.1;
+  const std::string e = error_of([&] { h2hinf_pi(tf({1.0}, {1.0, 9.0, -10.0}), tf({1.0}, {1.0, 9.0, -10.0}), o); });
+  EXPECT_EQ(e.rfind("max_bandwidth: no grid point", 0), 0u) << e;
+}
+
+// Issue 10 / the trial's finding 3: 1/(s + 1)^8 gave "1.59521e+08 grid points" (the box took
+// the D-decomposition curve's far branches, Ki up to 1e30, that bound no stable gains).  Its
+// region is -1 < Kwp < 1/cos(pi/8)^8 = 1.883984 (the curve crosses Ki = 0 at w = tan(pi/8)),
+// 0 < Ki <= 0.3100013 (max of Re(-jw (1 + jw)^8) for 0 < w < tan(pi/8): numpy, 2e6 points).
+TEST(H2HinfPi, EighthOrderLagRegionIsTheBoundedOne) {
+  const TransferFunction P = tf({1.0}, {1.0, 8.0, 28.0, 56.0, 70.0, 56.0, 28.0, 8.0, 1.0});
+  const PiRegionBox box = h2hinf_region_box(P);
+  EXPECT_FALSE(box.limited);
+  EXPECT_NEAR(box.Kwp_min, -1.0, 1e-4);
+  EXPECT_NEAR(box.Kwp_max, 1.0 / std::pow(std::cos(std::acos(-1.0) / 8.0), 8), 1e-5);
+  EXPECT_NEAR(box.Ki_max, 0.3100013, 1e-6);
+  const H2HinfPiResult r = h2hinf_pi(P, P);
+  // The region is 3 grid steps high: said so.
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("fewer than 10 steps"), std::string::npos) << r.warnings[0];
+  EXPECT_TRUE(h2hinf_stable(P, r.chosen.Kwp, r.chosen.Ki));
+}
+
 TEST(H2HinfPi, BadInputsNameTheArgument) {
   const TransferFunction P = plant(), P0 = load_path();
   // A zero at s = 0 cancels the integrator (section II).

@@ -62,13 +62,40 @@ TransferFunction h2hinf_Ru(const TransferFunction& P, const ChoParkGains& g);
 TransferFunction h2hinf_Rw(const TransferFunction& P, const TransferFunction& P0,
                            const ChoParkGains& g);
 
-/// The box that contains the Routh-Hurwitz region of (Kwp, Ki) (Ki > 0 side), from the
-/// D-decomposition boundary dc(jw) = 0 (Ki = Re(-jw d0/n), Kwp = Im(-jw d0/n)/w).
-/// For the paper's example: -4 < Kwp < 36, 0 < Ki <= 16.
+/// The search region of (Kwp, Ki): the Routh-Hurwitz region (eq 15, Ki > 0 side) within the
+/// bandwidth limit below, and the box that contains it, from the D-decomposition boundary
+/// dc(jw) = 0 (Ki = Re(-jw d0/n), Kwp = Im(-jw d0/n)/w) and the limit's own edge.
+/// For the paper's example: -4 < Kwp < 36, 0 < Ki <= 16 (the limit does not cut it).
+///
+/// The bandwidth limit.  Some regions are unbounded (1/(s + 1): Kwp > -1, Ki > 0;
+/// 1/(s (0.5 s + 1)): 0 < Ki < 2 Kwp), and along them E2 falls towards 0 as the gains grow
+/// without end: the paper's search, which assumes a bounded region, has no optimum there, and
+/// no actuator could follow it.  So the search is limited to loops whose gain |P Cw| at
+/// w_max is at most 1, i.e. Kwp^2 + (Ki/w_max)^2 <= Kmax^2, Kmax = 1/|P(j w_max)|: the loop
+/// crosses over below w_max (for the usual falling |P Cw|).  By default w_max = 4 w_P, where
+/// w_P is the plant's fastest dynamics (its largest non-zero pole or zero magnitude; for
+/// k/s^m, the frequency where |P| = 1): a loop at most two octaves faster than the plant.
+/// For a lag 1/(T s + 1) that allows Kwp (the feedback's gain to measurement noise at high
+/// frequencies) up to sqrt(17) = 4.1 times 1/P(0).  Bounded regions of
+/// ordinary plants lie well inside the limit (the paper's: Kmax = 548 against Kwp < 36), so
+/// it changes nothing there; `limited` says when it cuts stabilizing gains off.
 struct PiRegionBox {
   double Kwp_min = 0.0, Kwp_max = 0.0, Ki_max = 0.0;
+  double w_max = 0.0;    ///< the bandwidth limit's frequency [rad/s]
+  double Kmax = 0.0;     ///< 1/|P(j w_max)|: the limit's largest |Kwp| (Ki = 0)
+  bool limited = false;  ///< the limit cuts stabilizing gains off (e.g. an unbounded region)
+  /// True when (Kwp, Ki) satisfies the bandwidth limit (not a stability test).
+  bool within_limit(double Kwp, double Ki) const {
+    const double ki = Ki / w_max;
+    return Kwp * Kwp + ki * ki <= Kmax * Kmax;
+  }
 };
-PiRegionBox h2hinf_region_box(const TransferFunction& P);
+/// max_bandwidth: w_max [rad/s]; 0 picks 4 w_P.  Throws std::invalid_argument "P: ..." when no
+/// PI stabilizes P at all, "max_bandwidth: ..." when none does within the limit, or when
+/// max_bandwidth is negative or not finite.
+PiRegionBox h2hinf_region_box(const TransferFunction& P, double max_bandwidth = 0.0);
+/// The plant's frequency scale w_P of the bandwidth limit (see PiRegionBox) [rad/s].
+double h2hinf_plant_frequency_scale(const TransferFunction& P);
 /// True when dc = d0 s + n (Kwp s + Ki) is strictly Hurwitz (Routh-Hurwitz, eq 15).
 bool h2hinf_stable(const TransferFunction& P, double Kwp, double Ki);
 
@@ -79,6 +106,8 @@ struct H2HinfPiOptions {
   std::vector<double> alphas = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
   /// Grid step of Kup, Kwp and Ki (the paper's 0.1), > 0.
   double resolution = 0.1;
+  /// The bandwidth limit's w_max [rad/s] (see PiRegionBox); 0: 4 times the plant's w_P.
+  double max_bandwidth = 0.0;
   /// Also refine every row off the grid (pattern search to 1e-6) for the exact optimum.
   bool refine = true;
   /// Called with the fraction done in [0, 1] (e.g. a progress bar on a terminal).
@@ -112,7 +141,9 @@ struct H2HinfPiResult {
 /// pole: the loop cannot be internally stable, eq 1 text); P0 with a pole in the closed right
 /// half-plane other than those of P; an empty stability region; k1 or k2 negative or not
 /// finite; an empty alphas list or a negative alpha; resolution <= 0 or so fine that the grid
-/// exceeds 10^7 points.
+/// exceeds 10^7 points; max_bandwidth negative or so low that no stabilizing PI is within it.
+/// Warnings: the bandwidth limit cuts the region (with w_max and the box searched); the region
+/// spans fewer than 10 grid steps in Kwp or Ki (a finer resolution resolves it better).
 H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
                          const H2HinfPiOptions& options = {});
 

@@ -1,6 +1,8 @@
 // src/cli/methods/h2hinf_pi.cpp -- method "h2hinf-pi" (003_16b843c326634719.txt):
 // [design] k1 (default 1), k2 (default 1), alphas (default 0, 0.1, ..., 1), resolution
-// (default 0.1, the paper's grid), refine (default true: also the exact optimum off the grid).
+// (default 0.1, the paper's grid), refine (default true: also the exact optimum off the grid),
+// max_bandwidth (rad/s, > 0: the bandwidth limit's w_max; default 4 x the plant's fastest pole
+// or zero, see PiRegionBox in twodof/design/h2hinf_pi.hpp).
 // The load path P0 is [plant.disturbance] when given, else P (load at the plant input).
 #include <cstdio>
 #include <string>
@@ -21,7 +23,8 @@ nlohmann::json row_json(const TradeoffRow& r) {
 }
 
 DesignOutcome design_h2hinf_pi(const toml::table& design, const PlantSpec& plant) {
-  reject_unknown_keys(design, {"method", "k1", "k2", "alphas", "resolution", "refine"},
+  reject_unknown_keys(design,
+                      {"method", "k1", "k2", "alphas", "resolution", "refine", "max_bandwidth"},
                       "design");
   H2HinfPiOptions opt;
   opt.k1 = positive_number(design, "k1", "design", 1.0, true);
@@ -33,6 +36,7 @@ DesignOutcome design_h2hinf_pi(const toml::table& design, const PlantSpec& plant
     opt.alphas = *a;
   }
   opt.resolution = positive_number(design, "resolution", "design", 0.1);
+  opt.max_bandwidth = positive_number(design, "max_bandwidth", "design", 0.0);  // 0: automatic
   if (const auto* node = design.get("refine")) {
     const auto b = node->value<bool>();
     if (!b) throw SpecError("design.refine", "must be a boolean");
@@ -58,7 +62,8 @@ DesignOutcome design_h2hinf_pi(const toml::table& design, const PlantSpec& plant
     auto starts = [&](const char* p) { return what.rfind(p, 0) == 0; };
     if (starts("P0:")) throw SpecError("plant.disturbance", what.substr(4));
     if (starts("P:")) throw SpecError("plant", what.substr(3));
-    if (starts("k1:") || starts("k2:") || starts("alphas:") || starts("resolution:")) {
+    if (starts("k1:") || starts("k2:") || starts("alphas:") || starts("resolution:") ||
+        starts("max_bandwidth:")) {
       const auto colon = what.find(':');
       throw SpecError("design." + what.substr(0, colon), what.substr(colon + 2));
     }
@@ -78,7 +83,10 @@ DesignOutcome design_h2hinf_pi(const toml::table& design, const PlantSpec& plant
   j["E2_min"] = {{"grid", res.E2_min_grid}, {"exact", res.E2_min_exact}};
   j["region"] = {{"Kwp_min", res.region.Kwp_min},
                  {"Kwp_max", res.region.Kwp_max},
-                 {"Ki_max", res.region.Ki_max}};
+                 {"Ki_max", res.region.Ki_max},
+                 {"w_max", res.region.w_max},
+                 {"Kmax", res.region.Kmax},
+                 {"limited", res.region.limited}};
   j["weights"] = {{"k1", opt.k1}, {"k2", opt.k2}, {"resolution", opt.resolution}};
   j["warnings"] = res.warnings;
   DesignOutcome out;
