@@ -6,12 +6,14 @@
 // u_min/u_max from [simulation], as `twodof simulate` does; the optional [codegen] table gives
 // name, y_full_scale and u_full_scale).  Pid2, Rst, the switching PI (pmsm-cascade) and the 1DOF
 // Smith predictor (smith with inner = "bilinear") are emitted; a 2DOF Smith predictor arrives
-// as its equivalent RST.
+// as its equivalent RST (float and Q31 when measured within 1e-4 of double on its model loop).
 // Errors name the SPEC field, exit status 2 (app.cpp); nothing half-written: both files are
 // generated first, then written by report::write_output_files (each atomically, never over a
 // file twodof did not write).
 #include <cmath>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -248,18 +250,30 @@ Generated from_design(const toml::table& spec, codegen::CType type, bool allow_u
   } else {
     // an Rst, or a 2DOF Smith predictor as its equivalent RST
     const auto* rst = std::get_if<Rst>(&C);
-    // The equivalent RST (like the 2DOF tap form) carries the factor A of the plant model,
-    // ill-conditioned near z = 1 (cond ~4e8 for examples/001_smith_rst.toml): float and Q31
-    // lose every digit there (measured: y off by 2.1 and 1.4e4, docs/papers.md 001 part 3).
-    if (!rst && type != codegen::CType::f64)
-      throw SpecError("--type", "a 2DOF Smith predictor is emitted as its equivalent RST, which "
-                                "float and Q31 cannot hold to any useful precision (the plant "
-                                "model's A is ill-conditioned near z = 1); use --type double");
     // the predictor's equivalent RST carries the tap form's anti-windup observer Ao = z^d P
     codegen::RstRuntimeParams r =
         rst ? codegen::rst_runtime_params(*rst) : codegen::rst_runtime_params(std::get<SmithPredictor>(C));
     r.u_min = s.u_min; r.u_max = s.u_max; r.y_full_scale = ys; r.u_full_scale = us;
+    // The equivalent RST carries the factor A of the plant model, ill-conditioned near z = 1
+    // in powers of z (cond ~4e8 for examples/001_smith_rst.toml); runtime::Rst's delta form
+    // keeps it.  Float and Q31 are emitted when the code, run on the predictor's own model
+    // loop, stays within 1e-4 of double (measured, codegen::rst_deviation_on_model).
+    std::string measured;
+    if (!rst && type != codegen::CType::f64) {
+      const auto& P = std::get<SmithPredictor>(C);
+      const codegen::ModelLoopDeviation dev = as_spec_error("design", [&] { return codegen::rst_deviation_on_model(r, P, type); });
+      std::ostringstream m;
+      m << std::setprecision(2) << "on the predictor's model loop (unit step, " << dev.samples
+        << " samples) y deviates from double by " << dev.y << " of the step";
+      if (!(dev.y <= codegen::kModelLoopDeviationLimit))
+        throw SpecError("--type", "the 2DOF Smith predictor in " + std::string(codegen::to_string(type)) + " " +
+                                      m.str() + ", more than 1e-4; use --type double" +
+                                      (type == codegen::CType::q31 ? " or other [codegen] full scales" : ""));
+      measured = m.str();
+      origin.notes += (origin.notes.empty() ? "" : "; ") + measured;
+    }
     g.files = as_spec_error("design", [&] { return codegen::generate_c(r, type, g.name, origin); });
+    if (!measured.empty()) g.files.realization += "; " + measured;
   }
   return g;
 }

@@ -494,8 +494,8 @@ std::string rst_realization_text(const RstRealization& r) {
   return o.str();
 }
 
-template <class T, int N>
-CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& origin) {
+template <int N>
+runtime::RstParams<N> rst_params_n(const RstRuntimeParams& spec) {
   runtime::RstParams<N> p;
   const auto pad = [](const std::vector<double>& v, double* out, const char* what) {
     if (static_cast<int>(v.size()) > N + 1)
@@ -515,6 +515,12 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   p.y_full_scale = spec.y_full_scale; p.u_full_scale = spec.u_full_scale;
   p.anti_windup = spec.anti_windup;
   p.form = spec.form;
+  return p;
+}
+
+template <class T, int N>
+CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& origin) {
+  const runtime::RstParams<N> p = rst_params_n<N>(spec);
   const auto k = derived<runtime::RstCoeffs<T, N>>(p);
   const Emitter& E = api.E;
   const std::string Ty = api.Ty, Nm = api.name, S = api.state(), Gt = api.gain_type(), N1 = std::to_string(N + 1);
@@ -838,6 +844,56 @@ CFiles smith_files(const SmithRuntimeParams& sp, const Api& api, const COrigin& 
   return {header_text(api, comment, "", fields, basic_decls(api)), api.source(comment, c.str()), {}};
 }
 
+// ---- measured deviation of a 2DOF Smith predictor's code from double --------------------
+// runtime::Rst<T, N> on r (its automatic realization, as the generated C runs it) closed
+// around the predictor's model z^-d B/A, simulated in double: y_k = -sum a_i y_{k-i} +
+// sum b_j u_{k-d-(nA-nB)-j}; the unit step (Q31: half of y_full_scale).
+template <class T, int N>
+std::vector<double> rst_model_loop(const RstRuntimeParams& r, const SmithPredictor& P, int n) {
+  using tr = runtime::scalar_traits<T>;
+  runtime::Rst<T, N> C(rst_params_n<N>(r));
+  require(C.status());
+  const bool q = tr::is_fixed;
+  const double ys = q ? r.y_full_scale : 1.0, us = q ? r.u_full_scale : 1.0, step = q ? 0.5 * r.y_full_scale : 1.0;
+  const int nA = P.A.degree(), nB = P.B.degree(), lag = P.d + nA - nB;
+  std::vector<double> y(n, 0.0), u(n, 0.0);
+  for (int k = 0; k < n; ++k) {
+    double yk = 0.0;
+    for (int i = 1; i <= nA && i <= k; ++i) yk -= P.A.coeff(nA - i) * y[k - i];
+    for (int j = 0; j <= nB; ++j)
+      if (k - lag - j >= 0) yk += P.B.coeff(nB - j) * u[k - lag - j];
+    y[k] = yk;
+    const T uk = C.compute(tr::from_double(step / ys), tr::from_double(yk / ys));
+    C.update(uk);
+    u[k] = tr::to_double(uk) * us;
+  }
+  for (double& v : y) v /= step;
+  return y;
+}
+
+template <int N = 0>
+ModelLoopDeviation rst_deviation_n(int deg, const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
+  if constexpr (N > 16) {
+    throw std::invalid_argument("R: degree " + std::to_string(deg) + " exceeds codegen's limit of 16");
+  } else {
+    if (deg != N) return rst_deviation_n<N + 1>(deg, r, P, type);
+    // the horizon: three times the double loop's 1 % settling, 200 to 20000 samples
+    std::vector<double> yd = rst_model_loop<double, N>(r, P, 20000);
+    int settled = 0;
+    for (int k = 0; k < static_cast<int>(yd.size()); ++k)
+      if (!(std::fabs(yd[k] - 1.0) <= 0.01)) settled = k + 1;
+    ModelLoopDeviation d;
+    d.samples = std::min(20000, std::max(200, 3 * settled));
+    yd.resize(static_cast<std::size_t>(d.samples));
+    const std::vector<double> y = type == CType::f32 ? rst_model_loop<float, N>(r, P, d.samples)
+                                : type == CType::q31 ? rst_model_loop<runtime::Q31, N>(r, P, d.samples)
+                                                     : rst_model_loop<double, N>(r, P, d.samples);
+    for (int k = 0; k < d.samples; ++k) d.y = std::fmax(d.y, std::fabs(y[k] - yd[k]));
+    if (!std::isfinite(d.y) || settled == 20000) d.y = HUGE_VAL;  // a loop that does not settle in double
+    return d;
+  }
+}
+
 template <class T, int N = 0>
 CFiles rst_files(int n, const RstRuntimeParams& spec, const Api& api, const COrigin& o) {
   if constexpr (N > 16) {
@@ -887,6 +943,11 @@ CFiles generate_c(const runtime::SwitchingPiParams& p, CType type, const std::st
 
 CFiles generate_c(const SmithRuntimeParams& p, CType type, const std::string& name, const COrigin& origin) {
   return for_type(type, name, [&](auto t, const Api& api) { return smith_files<decltype(t)>(p, api, origin); });
+}
+
+ModelLoopDeviation rst_deviation_on_model(const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
+  if (r.R.empty()) throw std::invalid_argument("R: must not be empty");
+  return rst_deviation_n(static_cast<int>(r.R.size()) - 1, r, P, type);
 }
 
 RstRuntimeParams rst_runtime_params(const Rst& K) {

@@ -409,6 +409,39 @@ TEST(CCodegen, Smith2DofIdenticalToRuntimeInEveryType) {
   EXPECT_NE(f.header.find("rh["), std::string::npos);
 }
 
+// What `twodof codegen --type float` emits for examples/001_smith_rst.toml: the predictor's
+// equivalent RST (with its observer Ao) in the delta form; the C against runtime::Rst bit for
+// bit on a closed-loop-like input (a unit step in r, y from arbitrary samples), float and Q31.
+template <class T, int N>
+void check_equivalent_rst(const codegen::RstRuntimeParams& r, codegen::CType type, const std::vector<Sample>& in) {
+  const auto f = codegen::generate_c(r, type, "smrst", {"test", "none", ""});
+  EXPECT_NE(f.header.find("realization delta"), std::string::npos) << f.header.substr(0, 900);
+  RstParams<N> p;
+  for (int i = 0; i <= N; ++i) {
+    const auto at = [&](const std::vector<double>& v) { const int off = N + 1 - static_cast<int>(v.size()); return i < off ? 0.0 : v[i - off]; };
+    p.R[i] = at(r.R); p.S[i] = at(r.S); p.T[i] = at(r.T); p.Ao[i] = at(r.Ao);
+  }
+  p.Ts = r.Ts; p.y_full_scale = r.y_full_scale; p.u_full_scale = r.u_full_scale;
+  Rst<T, N> C(p);
+  ASSERT_TRUE(C.status().ok()) << C.status().field;
+  EXPECT_EQ(C.coeffs().form, RstForm::delta);
+  expect_same_lines(run_generated(f, "smrst", type, in), run_runtime<Rst<T, N>, T>(C, in));
+}
+
+TEST(CCodegen, Smith2DofEquivalentRstInDeltaFormIdenticalToRuntime) {
+  const auto d = twodof::cli::run_design_file(std::string(TWODOF_SOURCE_DIR) + "/examples/001_smith_rst.toml");
+  const auto& P = std::get<twodof::SmithPredictor>(*d.design.controller);
+  codegen::RstRuntimeParams r = codegen::rst_runtime_params(P);
+  constexpr int kDeg = 8;  // nA + nR + d = 3 + 3 + 2
+  ASSERT_EQ(static_cast<int>(r.R.size()), kDeg + 1);
+  std::vector<Sample> in = inputs(1500, true, 73);
+  for (Sample& x : in) { x.r = 1.0; x.y = 1.0 + 1e-2 * x.y; }  // near the set point, as in the loop
+  check_equivalent_rst<float, kDeg>(r, codegen::CType::f32, in);
+  r.y_full_scale = 2.0; r.u_full_scale = 4096.0;
+  for (Sample& x : in) { x.r /= 2.0; x.y /= 2.0; x.ua /= 4096.0; if (x.y != x.y) x.y = 0.0; }
+  check_equivalent_rst<Q31, kDeg>(r, codegen::CType::q31, in);
+}
+
 // examples/001_smith_rst.toml (the part-1 RST design inside, d = 2): smith_runtime_params() now carries
 // the r taps; the generated C against the runtime on arbitrary inputs and on the closed loop
 // (the inputs a runtime::Smith<double> loop around z^-d B/A produces: a unit step, a load step).

@@ -103,18 +103,33 @@ TEST(CodegenCommand, SwitchingPiFromControllerTableAndSmithFromDesign) {
   const fs::path spec = write_spec(dir, kSwitchingPiSpec);
   for (const char* type : {"double", "float", "q31"})
     EXPECT_NE(codegen_ok(spec.string(), type, dir / type, "spi").find("anti-windup clamping"), std::string::npos);
-  // the 1DOF Smith predictor (bilinear inner design) in tap form; the 2DOF one as its RST,
-  // in double only: float and Q31 are refused (the RST carries the ill-conditioned A)
+  // the 1DOF Smith predictor (bilinear inner design) in tap form; the 2DOF one as its RST.
+  // Float and Q31 are decided from the measured deviation on the predictor's model loop
+  // (codegen::rst_deviation_on_model, limit 1e-4): float (delta form) is emitted and says its
+  // deviation; Q31 at the default full scales of 1 is refused in one line naming it.
   EXPECT_NE(codegen_ok(example("001_smith.toml"), "double", dir / "smith").find("runtime::Smith"), std::string::npos);
   EXPECT_NE(codegen_ok(example("001_smith_rst.toml"), "double", dir / "smith_rst").find("runtime::Rst"), std::string::npos);
-  for (const char* type : {"float", "q31"}) {
-    const fs::path out = dir / (std::string("smith_rst_") + type);
-    const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type " +
-                               type + " --out " + out.string());
-    EXPECT_EQ(r.status, 2) << type;
-    EXPECT_NE(r.err.find("--type"), std::string::npos) << r.err;
+  {
+    const fs::path out = dir / "smith_rst_float";
+    const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type float --out " +
+                               out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string h = twodof::testing::read_text_file(out / "controller.h");
+    EXPECT_NE(h.find("realization delta"), std::string::npos) << h.substr(0, 900);
+    EXPECT_NE(h.find("y deviates from double by"), std::string::npos) << h.substr(0, 900);
+    EXPECT_NE(r.out.find("y deviates from double by"), std::string::npos) << r.out;
+    expect_compiles(out / "controller.c");
+  }
+  {
+    const fs::path out = dir / "smith_rst_q31";
+    const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type q31 --out " +
+                               out.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("twodof: error: --type: the 2DOF Smith predictor in q31 on the predictor's model loop"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("more than 1e-4"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-    EXPECT_FALSE(fs::exists(out)) << type;
+    EXPECT_FALSE(fs::exists(out));
   }
 }
 
