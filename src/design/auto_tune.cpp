@@ -434,11 +434,22 @@ enum class Extras {
   tradeoff_row,   ///< a trade-off row: the row reads only pid, iae_load, overshoot, max_abs_u
 };
 
-AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extras extras);
+struct FeedbackStage {
+  AutoResult res;      ///< everything but the setpoint weights and what depends on them
+  LoopResponses resp;  ///< the responses the weights are chosen on
+  double wc = 0.0;     ///< the crossover that set their time scale [rad/s]
+  bool pid = true;
+};
+FeedbackStage feedback_stage(const TransferFunction& plant, const AutoSpec& spec);
+AutoResult weights_stage(FeedbackStage f, const AutoSpec& spec, Extras extras);
+AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extras extras) {
+  return weights_stage(feedback_stage(plant, spec), spec, extras);
+}
 
 /// The inputs auto_tradeoff's rows depend on, written exactly (%a): the plant and every field
-/// of the spec but Ms, Ms_given and pm_deg, which each row sets itself.
-std::string tradeoff_key(const TransferFunction& plant, const AutoSpec& spec) {
+/// of the spec but Ms, Ms_given and pm_deg, which each row sets itself; without the weights
+/// (overshoot, b, c), those of the rows' feedback stages.
+std::string tradeoff_key(const TransferFunction& plant, const AutoSpec& spec, bool with_weights) {
   std::string k;
   char buf[40];
   const auto num = [&](double v) {
@@ -462,10 +473,12 @@ std::string tradeoff_key(const TransferFunction& plant, const AutoSpec& spec) {
   num(spec.N);
   opt(spec.Tf);
   opt(spec.noise_gain);
-  num(spec.overshoot);
-  opt(spec.b);
-  opt(spec.c);
   num(spec.Ts);
+  if (with_weights) {
+    num(spec.overshoot);
+    opt(spec.b);
+    opt(spec.c);
+  }
   return k;
 }
 
@@ -477,7 +490,9 @@ AutoResult auto_tune(const TransferFunction& plant, const AutoSpec& spec) {
 
 namespace {
 
-AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extras extras) {
+// The feedback gains, their verdict and the time responses the weights are chosen on: all
+// that does not depend on the setpoint weights (b, c) or the overshoot target.
+FeedbackStage feedback_stage(const TransferFunction& plant, const AutoSpec& spec) {
   Resolved r = resolve_targets(spec);
   runtime_discretization(spec.discretization);  // validates
   AutoResult res;
@@ -569,8 +584,15 @@ AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extr
 
   // Setpoint weights on the setpoint response of the loop as it runs.
   const double wc = v.wc > 0.0 && std::isfinite(v.wc) ? v.wc : v.w_Ms;
-  const LoopResponses resp = loop_responses(plant, res.pid, spec.Ts, spec.discretization, wc);
-  const bool pid = st.pid;
+  LoopResponses resp = loop_responses(plant, res.pid, spec.Ts, spec.discretization, wc);
+  return {std::move(res), std::move(resp), wc, st.pid};
+}
+
+AutoResult weights_stage(FeedbackStage f, const AutoSpec& spec, Extras extras) {
+  AutoResult res = std::move(f.res);
+  const LoopResponses& resp = f.resp;
+  const double wc = f.wc;
+  const bool pid = f.pid;
   WeightChoice w = choose_weights(resp, pid, spec.overshoot, 0.0, 1.0);
   const bool given = spec.b || (pid && spec.c);
   if (given) {  // the person's weights; the other one stays the choice
@@ -657,17 +679,40 @@ AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extr
 
 }  // namespace
 
-AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
-  AutoTradeoff out;
-  for (int i = 0; i <= 8; ++i) {
-    AutoSpec s = spec;
-    s.Ms = 1.2 + 0.1 * i;
-    s.Ms_given = true;
-    s.pm_deg.reset();
-    s.wc.reset();
-    s.wc = spec.wc;
+namespace {
+
+/// The spec of row i of the trade-off: Ms = 1.2 + 0.1 i.
+AutoSpec row_spec(const AutoSpec& spec, int i) {
+  AutoSpec s = spec;
+  s.Ms = 1.2 + 0.1 * i;
+  s.Ms_given = true;
+  s.pm_deg.reset();
+  s.wc = spec.wc;
+  return s;
+}
+
+constexpr int kRows = 9;
+using RowStages = std::vector<std::optional<FeedbackStage>>;  ///< per row; none: unreachable
+
+RowStages tradeoff_stages(const TransferFunction& plant, const AutoSpec& spec) {
+  RowStages out;
+  for (int i = 0; i < kRows; ++i) {
     try {
-      const AutoResult r = auto_design(plant, s, Extras::tradeoff_row);
+      out.push_back(feedback_stage(plant, row_spec(spec, i)));
+    } catch (const std::domain_error&) {
+      out.push_back(std::nullopt);
+    }
+  }
+  return out;
+}
+
+AutoTradeoff tradeoff_rows(const RowStages& stages, const AutoSpec& spec) {
+  AutoTradeoff out;
+  for (int i = 0; i < kRows; ++i) {
+    const AutoSpec s = row_spec(spec, i);
+    try {
+      if (!stages[static_cast<std::size_t>(i)]) throw std::domain_error("unreachable");
+      const AutoResult r = weights_stage(*stages[static_cast<std::size_t>(i)], s, Extras::tradeoff_row);
       AutoTradeoffRow row;
       row.Ms = s.Ms;
       row.pid = r.pid;
@@ -682,29 +727,52 @@ AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec
   return out;
 }
 
+/// The last few values computed, by key, under a mutex (a pure function's results: a kept
+/// value is exactly what computing it again would give).
+template <class V>
+class KeptValues {
+ public:
+  explicit KeptValues(std::size_t n) : n_(n) {}
+  template <class F>
+  V get(const std::string& key, F&& compute) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      for (auto it = kept_.begin(); it != kept_.end(); ++it)
+        if (it->first == key) {
+          kept_.splice(kept_.begin(), kept_, it);
+          return it->second;
+        }
+    }
+    V v = compute();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    kept_.emplace_front(key, v);
+    if (kept_.size() > n_) kept_.pop_back();
+    return v;
+  }
+
+ private:
+  std::size_t n_;
+  std::mutex mutex_;
+  std::list<std::pair<std::string, V>> kept_;  // most recent first
+};
+
+}  // namespace
+
+AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
+  return tradeoff_rows(tradeoff_stages(plant, spec), spec);
+}
 
 // A tuner (`twodof tune`) redesigns on every move of a knob, and the trade-off, nine designs,
-// does not depend on the Ms a person drags: the last few trade-offs are kept by their inputs
-// (tradeoff_key).  The rows are a pure function of those inputs, so a kept one is exactly
-// what computing it again would give.
+// does not depend on the Ms a person drags: the last 8 trade-offs are kept by their inputs
+// (tradeoff_key), and the last 4 sets of the rows' feedback stages by theirs, which leave out
+// the weights (a move of b, c or overshoot then only rechooses the rows' weights).
 AutoTradeoff auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
-  static std::mutex mutex;
-  static std::list<std::pair<std::string, AutoTradeoff>> kept;  // most recent first
-  constexpr std::size_t kKept = 8;
-  const std::string key = tradeoff_key(plant, spec);
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    for (auto it = kept.begin(); it != kept.end(); ++it)
-      if (it->first == key) {
-        kept.splice(kept.begin(), kept, it);
-        return it->second;
-      }
-  }
-  AutoTradeoff out = compute_auto_tradeoff(plant, spec);
-  const std::lock_guard<std::mutex> lock(mutex);
-  kept.emplace_front(key, out);
-  if (kept.size() > kKept) kept.pop_back();
-  return out;
+  static KeptValues<AutoTradeoff> kept_rows(8);
+  static KeptValues<RowStages> kept_stages(4);
+  return kept_rows.get(tradeoff_key(plant, spec, true), [&] {
+    return tradeoff_rows(kept_stages.get(tradeoff_key(plant, spec, false), [&] { return tradeoff_stages(plant, spec); }),
+                         spec);
+  });
 }
 
 }  // namespace twodof

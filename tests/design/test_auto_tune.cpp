@@ -463,6 +463,25 @@ TEST(AutoTune, GivenSetpointWeightsReplaceTheChoice) {
   ASSERT_FALSE(t.rows.empty());
   for (const AutoTradeoffRow& row : t.rows) EXPECT_EQ(row.pid.b, 0.9) << row.Ms;
   EXPECT_NE(auto_tradeoff(P, pid_spec()).rows.front().pid.b, 0.9);
+  // another b: the kept rows' feedback stages with the weights rechosen, exactly the fresh rows
+  AutoSpec sb = pid_spec();
+  sb.b = 0.6;
+  const AutoTradeoff kept = auto_tradeoff(P, sb), fresh = compute_auto_tradeoff(P, sb);
+  const AutoTradeoff chosen_rows = auto_tradeoff(P, pid_spec());
+  ASSERT_EQ(kept.rows.size(), fresh.rows.size());
+  ASSERT_EQ(kept.rows.size(), chosen_rows.rows.size());
+  for (std::size_t i = 0; i < kept.rows.size(); ++i) {
+    const AutoTradeoffRow &k = kept.rows[i], &f = fresh.rows[i];
+    EXPECT_EQ(k.pid.Kp, f.pid.Kp);
+    EXPECT_EQ(k.pid.Ki, f.pid.Ki);
+    EXPECT_EQ(k.pid.Kd, f.pid.Kd);
+    EXPECT_EQ(k.pid.b, 0.6);
+    EXPECT_EQ(k.pid.c, f.pid.c);
+    EXPECT_EQ(k.overshoot, f.overshoot);
+    EXPECT_EQ(k.iae_load, f.iae_load);
+    EXPECT_EQ(k.max_abs_u, f.max_abs_u);
+    EXPECT_EQ(k.pid.Ki, chosen_rows.rows[i].pid.Ki);  // the weights leave the feedback alone
+  }
 }
 
 TEST(AutoTune, Errors) {

@@ -139,7 +139,9 @@ struct AutoTradeoff {
   std::vector<double> unreachable;
 };
 /// The last 8 trade-offs are kept by their inputs (the plant and the spec but Ms and pm, which
-/// each row sets): a tuner dragging Ms gets the same rows without nine designs.
+/// each row sets), and the last 4 sets of the rows' feedback designs by theirs (also without
+/// overshoot, b and c): a tuner dragging Ms gets the same rows without nine designs, one
+/// dragging b, c or overshoot only the rows' weights chosen again.
 AutoTradeoff auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec = {});
 /// The same rows, always computed (what auto_tradeoff keeps; bench/bench_auto.cpp times this).
 AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec = {});
