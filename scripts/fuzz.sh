@@ -29,9 +29,11 @@ run() {  # harness, extra flags, seed folders...
   shift 2
   echo "fuzz.sh: $harness for ${seconds} s"
   # from examples/, so that the example SPECs' relative data files ([plant] identify) are found;
-  # -timeout=60: an example's whole pipeline (design, analyze twice, a 4000-sample simulation)
-  # took over 25 s under the sanitizers and coverage on a loaded 2-core machine (not a hang)
-  (cd examples && "$root/build-fuzz/fuzz/fuzz_$harness" -max_total_time="$seconds" -timeout=60 \
+  # -timeout=300: an example's whole pipeline (design, analyze twice with the gang-of-six peaks,
+  # a 4000-sample simulation) takes up to 45 s CPU under the sanitizers and the coverage
+  # instrumentation (002's type-2 plant: 0.3 s in the Release build), and 76 s wall on a loaded
+  # 2-core machine: slow, not a hang
+  (cd examples && "$root/build-fuzz/fuzz/fuzz_$harness" -max_total_time="$seconds" -timeout=300 \
      -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$root/build-fuzz/findings/$harness-" \
      $flags "$root/build-fuzz/corpus/$harness" "$@")
 }

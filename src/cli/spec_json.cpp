@@ -46,8 +46,12 @@ void json_value(const json& v, const std::string& where, int depth, Sink&& put);
 
 toml::table json_table(const json& o, const std::string& where, int depth) {
   toml::table t;
-  for (const auto& [k, v] : o.items())
-    json_value(v, key_where(where, k), depth + 1, [&](auto&& x) { t.insert_or_assign(k, std::forward<decltype(x)>(x)); });
+  // (not a structured binding: clang 14, the fuzz and sanitizer builds' compiler, cannot capture one)
+  for (const auto& item : o.items()) {
+    const std::string& k = item.key();
+    json_value(item.value(), key_where(where, k), depth + 1,
+               [&](auto&& x) { t.insert_or_assign(k, std::forward<decltype(x)>(x)); });
+  }
   return t;
 }
 
