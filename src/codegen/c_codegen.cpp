@@ -10,10 +10,12 @@
 #include <charconv>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "twodof/lti/discretize.hpp"
@@ -116,8 +118,24 @@ class Emitter {
     return s;
   }
 
+  /// Q31: the gain expression k has the right shift sh wherever this emitter writes it (the
+  /// design's shift, a literal in the generated code: a product by a constant shift is a
+  /// multiply-accumulate and three shifts on a Cortex-M4, against some 25 instructions for a
+  /// shift known only at run time).
+  void fix_shift(const std::string& k, runtime::Q31Gain g) { shifts_[k] = 31 - g.shift; }
+  /// Q31: the right shift of the gain expression k, a literal when fixed.
+  std::string shift(const std::string& k) const {
+    const auto it = shifts_.find(k);
+    return it == shifts_.end() ? k + ".sh" : std::to_string(it->second);
+  }
+  /// g x; Q31 at a fixed shift of 31 or more (|g| < 1) without the saturation: |m| < 2^31
+  /// (check() refuses m = INT32_MIN), so |m x + 2^(sh-1)| < 2^62 and the shifted product fits
+  /// (the saturation that a constant mantissa let the compiler drop, and a run-time one cannot).
   std::string mul(const std::string& k, const std::string& x) const {
-    return fixed() ? fn("q31_gain") + "(" + k + ", " + x + ")" : "(" + k + " * " + x + ")";
+    if (!fixed()) return "(" + k + " * " + x + ")";
+    const auto it = shifts_.find(k);
+    const char* h = it != shifts_.end() && it->second >= 31 ? "q31_gain_n" : "q31_gain";
+    return fn(h) + "(" + k + ".m, " + shift(k) + ", " + x + ")";
   }
   std::string add(const std::string& a, const std::string& b) const {
     return fixed() ? fn("q31_add") + "(" + a + ", " + b + ")" : "(" + a + " + " + b + ")";
@@ -139,6 +157,7 @@ class Emitter {
  private:
   CType t_;
   std::string p_;
+  std::map<std::string, int> shifts_;  // fix_shift()
 };
 
 // The helpers a .c file may need; only those its body uses are emitted (an unused static
@@ -148,27 +167,41 @@ struct Helper {
   const char* text;
 };
 
-std::string helper_text(const Emitter& E, const std::string& body, const std::string& gain_type) {
+std::string helper_text(const Emitter& E, const std::string& body) {
   std::string h;
   const auto uses = [&](const char* n) { return body.find(E.fn(n) + "(") != std::string::npos; };
+  const std::string half = "  const uint32_t n = (uint32_t)sh - 1U;\n  const uint64_t h = (uint64_t)1U << n;\n"
+                           "  const int64_t half = (int64_t)h;\n";
   const std::string sat = E.fn("q31_sat");
   if (E.fixed()) {
     h += "/* Saturating Q31 (runtime/fixed_point.hpp): never wraps; a gain is a mantissa and a right\n"
-         "   shift, the product rounded half up; >> of a negative int64_t is arithmetic (gcc, clang). */\n"
-         "static int32_t " + sat + "(int64_t v) {\n"
-         "  int32_t r;\n"
-         "  if (v > (int64_t)INT32_MAX) {\n    r = (int32_t)INT32_MAX;\n  } else if (v < (int64_t)INT32_MIN) {\n"
-         "    r = (int32_t)INT32_MIN;\n  } else {\n    r = (int32_t)v;\n  }\n  return r;\n}\n";
-    if (uses("q31_add"))
-      h += "static int32_t " + E.fn("q31_add") + "(int32_t a, int32_t b) { return " + sat + "((int64_t)a + (int64_t)b); }\n";
-    if (uses("q31_sub"))
-      h += "static int32_t " + E.fn("q31_sub") + "(int32_t a, int32_t b) { return " + sat + "((int64_t)a - (int64_t)b); }\n";
-    if (uses("q31_neg")) h += "static int32_t " + E.fn("q31_neg") + "(int32_t a) { return " + sat + "(-(int64_t)a); }\n";
+         "   shift, the product rounded half up; >> of a negative int64_t is arithmetic and a uint32_t\n"
+         "   above INT32_MAX converts to int32_t modulo 2^32 (gcc, clang). */\n";
+    if (uses("q31_gain") || uses("q31_neg"))
+      h += "static inline int32_t " + sat + "(int64_t v) {\n"
+           "  int32_t r;\n"
+           "  if (v > (int64_t)INT32_MAX) {\n    r = (int32_t)INT32_MAX;\n  } else if (v < (int64_t)INT32_MIN) {\n"
+           "    r = (int32_t)INT32_MIN;\n  } else {\n    r = (int32_t)v;\n  }\n  return r;\n}\n";
+    // a + b and a - b saturated, in 32 bits: the wrapped sum, replaced by the limit of a's sign
+    // when it overflowed (the operands' signs agree (add) or differ (sub) and the result's does
+    // not); the same values as the 64-bit sum saturated, at a third of its instructions on a
+    // Cortex-M4 and a quarter on an M0
+    const auto addsub = [&](const char* n, const char* op, const char* ovf) {
+      return "static inline int32_t " + E.fn(n) + "(int32_t a, int32_t b) {\n  const uint32_t s = (uint32_t)a " + op +
+             " (uint32_t)b;\n  const uint32_t lim = ((uint32_t)a >> 31) + 0x7FFFFFFFU; /* INT32_MAX or INT32_MIN */\n"
+             "  const uint32_t r = ((" + ovf + ") != 0U) ? lim : s;\n  return (int32_t)r;\n}\n";
+    };
+    if (uses("q31_add")) h += addsub("q31_add", "+", "(((uint32_t)a ^ s) & ((uint32_t)b ^ s)) >> 31");
+    if (uses("q31_sub")) h += addsub("q31_sub", "-", "(((uint32_t)a ^ (uint32_t)b) & ((uint32_t)a ^ s)) >> 31");
+    if (uses("q31_neg")) h += "static inline int32_t " + E.fn("q31_neg") + "(int32_t a) { return " + sat + "(-(int64_t)a); }\n";
     if (uses("q31_gain"))
-      h += "static int32_t " + E.fn("q31_gain") + "(" + gain_type + " k, int32_t x) {\n"
-           "  const uint32_t n = (uint32_t)k.sh - 1U;\n  const uint64_t h = (uint64_t)1U << n;\n"
-           "  const int64_t half = (int64_t)h;\n"
-           "  return " + sat + "((((int64_t)k.m * (int64_t)x) + half) >> k.sh);\n}\n";
+      h += "/* g x for the gain g = m 2^-sh; sh is a literal at the per-sample calls (constant shifts) */\n"
+           "static inline int32_t " + E.fn("q31_gain") + "(int32_t m, int32_t sh, int32_t x) {\n" + half +
+           "  return " + sat + "((((int64_t)m * (int64_t)x) + half) >> sh);\n}\n";
+    if (uses("q31_gain_n"))
+      h += "/* the same for sh >= 31 and m != INT32_MIN (|g| < 1): the product always fits */\n"
+           "static inline int32_t " + E.fn("q31_gain_n") + "(int32_t m, int32_t sh, int32_t x) {\n" + half +
+           "  return (int32_t)((((int64_t)m * (int64_t)x) + half) >> sh);\n}\n";
   } else if (uses("flush")) {
     const bool f = E.ctype() == CType::f32;
     const std::string T = E.type();
@@ -250,7 +283,7 @@ struct Api {
     std::string named = std::regex_replace(body, helper, name + "_$1(");
     named = std::regex_replace(named, std::regex(name + "_clamp_value\\("), E.fn("clamp") + "(");
     return comment + "#include \"" + name + ".h\"\n\n#include <float.h>\n#include <math.h>\n\n" +
-           helper_text(E, named, gain_type()) + named;
+           helper_text(E, named) + named;
   }
 };
 
@@ -325,9 +358,19 @@ Coeffs derived(const Params& p) {
 template <class T>
 CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& origin) {
   const auto k = derived<runtime::Pid2Coeffs<T>>(p);
-  const Emitter& E = api.E;
+  Emitter E = api.E;
   const std::string Ty = api.Ty, N = api.name, S = api.state(), Gt = api.gain_type();
   const bool fl = !E.fixed();
+  static constexpr const char* kGains[] = {"c0", "c1", "c1s", "ad", "gr", "gy", "bi", "ar", "wr", "wy"};
+  if constexpr (std::is_same_v<T, runtime::Q31>) {
+    // Q31: every gain at its design shift, in force (s->k) and offered to retune (k): retune
+    // refuses other shifts (check()), so the shifts are literals of the code
+    const runtime::Q31Gain g[] = {k.c0, k.c1, k.c1s, k.ad, k.gr, k.gy, k.bi, k.ar, k.wr, k.wy};
+    for (int i = 0; i < 10; ++i) {
+      E.fix_shift(std::string("s->k.") + kGains[i], g[i]);
+      E.fix_shift(std::string("k->") + kGains[i], g[i]);
+    }
+  }
   std::ostringstream what;
   what << "Pid2 Kp = " << p.Kp << ", Ki = " << p.Ki << ", Kd = " << p.Kd << ", Tf = " << p.Tf
        << ", b = " << p.b << ", c = " << p.c << "; " << twodof::to_string(p.method) << "; anti-windup "
@@ -337,7 +380,10 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
       " * and " + N + "_reset_to(&s, u0, r0, y0) (a loop at rest at r0, y0 with output u0) restart it;\n"
       " * " + N + "_set_manual(&s, u) / " + N + "_set_auto(&s) switch the mode bumplessly; " + N + "_retune(&s, &k)\n"
       " * swaps in new coefficients and " + N + "_set_limits(&s, lo, hi) new limits, both bumpless (0: done,\n"
-      " * -1: refused).  The design's coefficients are " + N + "_COEFFS.";
+      " * -1: refused).  The design's coefficients are " + N + "_COEFFS." +
+      (fl ? std::string()
+          : "\n * Q31: every gain's shift is a constant of this code (" + N + "_COEFFS's); " + N + "_retune refuses a\n"
+            " * set in which a non-zero gain has another shift (regenerate for gains of other binades).");
   const std::string comment = comment_block(N, noted(origin, what.str(), p.u_min, p.u_max), "2DOF PID (runtime::Pid2)",
                                             E.ctype(), p.Ts, p.y_full_scale, p.u_full_scale, api_lines);
   // types and state
@@ -353,8 +399,9 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
       "  " + N + "_coeffs k; /* the coefficients in force */\n"
       "  /* last inputs r, y; integral xi; filter memory w; unsaturated output v */\n" +
       members(Ty, {"r", "xi", "y", "w", "v"}) + "  /* bounds of the next compute, last output */\n" +
-      members(Ty, {"lo", "u", "hi"}) + "  /* the mode's integral gains, the gain on y of the next compute */\n" +
-      members(Gt, {"bi", "ar", "k1"}) +
+      members(Ty, {"lo", "u", "hi"}) +
+      (fl ? "  /* the mode's integral gains, the gain on y of the next compute */\n" + members(Gt, {"bi", "ar", "k1"})
+          : std::string()) +
       "  int mode;    /* anti-windup in force */\n  int manual;  /* 1: manual mode */\n  int fault;\n"
       "  int start;   /* 1: reset done, the first update sets the derivative's memory */\n"
       "  int flush;   /* 1: the last v was below the normal range, update flushes the states */\n"
@@ -370,7 +417,17 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
       "int " + N + "_manual(const " + S + "* s);\n";
 
   const auto K = [](const char* f) { return std::string("s->k.") + f; };
-  const std::string law = E.add(E.add(E.sub(E.mul(K("c0"), "r"), E.mul("s->k1", "y")), "s->xi"), "s->w");
+  // the gain on y of the next compute, the integral step and the tracking gain of the mode:
+  // fields for floating point; Q31 selects between the products at their constant shifts
+  // (runtime k1_ is c1s exactly while start is set; manual mode's bi is 0 and ar is 1, whose
+  // products are 0 and the value itself)
+  const std::string k1y = fl ? E.mul("s->k1", "y")
+                             : "((s->start != 0) ? " + E.mul(K("c1s"), "y") + " : " + E.mul(K("c1"), "y") + ")";
+  const std::string law = E.add(E.add(E.sub(E.mul(K("c0"), "r"), k1y), "s->xi"), "s->w");
+  const std::string rmy = E.sub("s->r", "s->y"), uav = E.sub("u_applied", "s->v");
+  const std::string inc = fl ? E.mul("s->bi", rmy) : "((s->manual != 0) ? 0 : " + E.mul(K("bi"), rmy) + ")";
+  const std::string tracked = fl ? E.mul("s->ar", uav) : "((s->manual != 0) ? " + uav + " : " + E.mul(K("ar"), uav) + ")";
+  const auto field = [fl](const std::string& line) { return fl ? line : std::string(); };
   std::ostringstream c;
   c << "const " << N << "_coeffs " << N << "_COEFFS = {\n"
     << "  " << E.gain(k.c0) << ", " << E.gain(k.c1) << ", " << E.gain(k.c1s) << ", " << E.gain(k.ad) << ", "
@@ -380,11 +437,10 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
   // the mode's limits and gains (runtime apply_mode), the bounds (bounds, rate_bounds)
   c << "static void apply_mode(" << S << "* s) {\n  if (s->manual != 0) {\n"
     << "    s->mlo = clamp_value(s->u_manual, s->k.u_min, s->k.u_max);\n    s->mhi = s->mlo;\n"
-    << "    s->bi = " << (fl ? E.zero() : "(" + Gt + "){0, 31}") << "; /* no integral step */\n"
-    << "    s->ar = " << (fl ? std::string(E.ctype() == CType::f32 ? "1.0f" : "1.0") : "(" + Gt + "){1073741824, 30}")
-    << "; /* tracking gain 1 */\n"
+    << field("    s->bi = " + E.zero() + "; /* no integral step */\n    s->ar = " +
+             (E.ctype() == CType::f32 ? "1.0f" : "1.0") + "; /* tracking gain 1 */\n")
     << "    s->mode = 1;\n  } else {\n    s->mlo = s->k.u_min;\n    s->mhi = s->k.u_max;\n"
-    << "    s->bi = s->k.bi;\n    s->ar = s->k.ar;\n    s->mode = s->k.anti_windup;\n  }\n}\n\n";
+    << field("    s->bi = s->k.bi;\n    s->ar = s->k.ar;\n") << "    s->mode = s->k.anti_windup;\n  }\n}\n\n";
   c << "static void rate_bounds(" << S << "* s) {\n  const " << Ty << " a = " << E.sub("s->u", K("du")) << ";\n"
     << "  const " << Ty << " b = " << E.add("s->u", K("du")) << ";\n"
     << "  s->lo = clamp_value(s->mlo, a, b);\n  s->hi = clamp_value(s->mhi, a, b);\n}\n\n";
@@ -393,12 +449,12 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
   // (Q31 cannot fault: its values are always finite, so it has no poison())
   if (fl) c << "static void poison(" << S << "* s) {\n  s->fault = 1;\n  s->xi = " << E.nan() << ";\n}\n\n";
   c << "static void clear(" << S << "* s, " << Ty << " u0) {\n  s->fault = 0;\n  s->start = 0;\n  s->flush = 0;\n"
-    << "  s->k1 = s->k.c1;\n  s->xi = " << E.zero() << ";\n  s->w = " << E.zero() << ";\n  s->r = " << E.zero()
+    << field("  s->k1 = s->k.c1;\n") << "  s->xi = " << E.zero() << ";\n  s->w = " << E.zero() << ";\n  s->r = " << E.zero()
     << ";\n  s->y = " << E.zero() << ";\n  s->v = u0;\n  apply_mode(s);\n  s->u = clamp_value(u0, s->mlo, s->mhi);\n"
     << "  bounds(s);\n}\n\n";
   // reset, reset_to, init
   c << "void " << N << "_reset(" << S << "* s, " << Ty << " u0) {\n  clear(s, u0);\n  s->xi = s->u;\n  s->start = 1;\n"
-    << "  s->k1 = s->k.c1s; /* the first y enters without its derivative */\n  apply_mode(s);\n}\n\n";
+    << field("  s->k1 = s->k.c1s; /* the first y enters without its derivative */\n") << "  apply_mode(s);\n}\n\n";
   c << "void " << N << "_reset_to(" << S << "* s, " << Ty << " u0, " << Ty << " r0, " << Ty << " y0) {\n  clear(s, u0);\n"
     << "  s->w = " << E.flush(E.sub(E.mul(K("wy"), "y0"), E.mul(K("wr"), "r0"))) << ";\n"
     << "  s->xi = " << E.sub(E.sub("u0", E.sub(E.mul(K("c0"), "r0"), E.mul(K("c1"), "y0"))), "s->w") << ";\n"
@@ -420,14 +476,15 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
   c << "  return u;\n}\n\n";
   // update (runtime advance(), update_general())
   c << "static void advance(" << S << "* s, int mode, " << Ty << " u_applied) {\n"
-    << "  const " << Ty << " inc = " << E.mul("s->bi", E.sub("s->r", "s->y")) << ";\n"
-    << "  if (mode == 1) {\n" << integrate_lines(E, runtime::AntiWindup::back_calculation, "s->xi", "inc", "s->ar", "u_applied", "s->v", "    ")
+    << "  const " << Ty << " inc = " << inc << ";\n"
+    << "  if (mode == 1) {\n    s->xi = " << E.add(E.add("s->xi", "inc"), tracked) << ";\n"
     << "  } else if (mode == 2) {\n" << integrate_lines(E, runtime::AntiWindup::clamping, "s->xi", "inc", "s->ar", "u_applied", "s->v", "    ")
     << "  } else {\n" << integrate_lines(E, runtime::AntiWindup::none, "s->xi", "inc", "s->ar", "u_applied", "s->v", "    ")
     << "  }\n  s->w = " << E.add(E.add(E.mul(K("ad"), "s->w"), E.mul(K("gr"), "s->r")), E.mul(K("gy"), "s->y"))
     << ";\n}\n\n";
   c << "static void update_general(" << S << "* s, " << Ty << " u_applied) {\n  if (s->start != 0) {\n"
-    << "    s->start = 0;\n    s->w = " << E.flush(E.mul(K("wy"), "s->y")) << ";\n    s->k1 = s->k.c1;\n  }\n"
+    << "    s->start = 0;\n    s->w = " << E.flush(E.mul(K("wy"), "s->y")) << ";\n" << field("    s->k1 = s->k.c1;\n")
+    << "  }\n"
     << (fl ? "  if (isfinite(u_applied) == 0) {\n    poison(s);\n  }\n" : "")
     << "  advance(s, s->mode, u_applied);\n"
     << "  if (s->flush != 0) {\n    s->flush = 0;\n    s->xi = " << E.flush("s->xi") << ";\n    s->w = " << E.flush("s->w")
@@ -438,9 +495,13 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
   // retune, set_limits, the mode
   c << "static int check(const " << N << "_coeffs* k) {\n";
   c << "  int ok = 1;\n";
-  for (const char* g : {"c0", "c1", "c1s", "ad", "gr", "gy", "bi", "ar", "wr", "wy"}) {
+  for (const char* g : kGains) {
     const std::string x = std::string("k->") + g;
-    c << "  if (" << (fl ? "isfinite(" + x + ") == 0" : "(" + x + ".sh < 1) || (" + x + ".sh > 62)") << ") {\n    ok = 0;\n  }\n";
+    // Q31: the shift of the code (a zero gain's product is 0 at every shift in [1, 62])
+    const std::string bad = fl ? "isfinite(" + x + ") == 0"
+                               : "(" + x + ".sh < 1) || (" + x + ".sh > 62) || (" + x + ".m == INT32_MIN) || ((" + x +
+                                     ".m != 0) && (" + x + ".sh != " + E.shift(x) + "))";
+    c << "  if (" << bad << ") {\n    ok = 0;\n  }\n";
   }
   c << "  if (!(k->u_min < k->u_max)) {\n    ok = 0;\n  }\n"
     << "  if ((k->rate_limited != 0) && !(k->du > " << E.zero() << ")) {\n    ok = 0;\n  }\n"
@@ -449,7 +510,8 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
     << "  if (check(k) != 0) {\n"
     << "    s->xi = " << E.add("s->xi", E.sub(E.sub(E.mul(K("c0"), "s->r"), E.mul(K("c1"), "s->y")),
                                               E.sub(E.mul("k->c0", "s->r"), E.mul("k->c1", "s->y")))) << ";\n"
-    << "    s->k = *k;\n    if (s->start != 0) {\n      s->k1 = s->k.c1s;\n    } else {\n      s->k1 = s->k.c1;\n    }\n"
+    << "    s->k = *k;\n"
+    << field("    if (s->start != 0) {\n      s->k1 = s->k.c1s;\n    } else {\n      s->k1 = s->k.c1;\n    }\n")
     << "    apply_mode(s);\n    bounds(s);\n    done = 0;\n  }\n  return done;\n}\n\n";
   c << "int " << N << "_set_limits(" << S << "* s, " << Ty << " u_min, " << Ty << " u_max) {\n  int done = -1;\n"
     << "  if (u_min < u_max) {\n    const " << Ty << " u = clamp_value(s->u, u_min, u_max);\n"
@@ -522,18 +584,33 @@ template <class T, int N>
 CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& origin) {
   const runtime::RstParams<N> p = rst_params_n<N>(spec);
   const auto k = derived<runtime::RstCoeffs<T, N>>(p);
-  const Emitter& E = api.E;
+  Emitter E = api.E;
   const std::string Ty = api.Ty, Nm = api.name, S = api.state(), Gt = api.gain_type(), N1 = std::to_string(N + 1);
   const bool fl = !E.fixed();
   const bool delta = k.form == runtime::RstForm::delta;
   const std::string realization = rst_realization_text(rst_realization<T, N>(p));
+  // Q31: the shifts of the coefficients in force are literals of the code (as Pid2's; the
+  // delta step in force never changes, retune keeps it)
+  std::string shifts[4];
+  if constexpr (std::is_same_v<T, runtime::Q31>) {
+    const std::pair<const char*, const runtime::Q31Gain*> arrays[] = {{"t", k.t}, {"ms", k.ms}, {"mao", k.mao}, {"g", k.g}};
+    for (int a = 0; a < 4; ++a)
+      for (int j = 0; j <= N; ++j) {
+        E.fix_shift("s->k." + std::string(arrays[a].first) + "[" + std::to_string(j) + "]", arrays[a].second[j]);
+        shifts[a] += (j ? ", " : "") + std::to_string(31 - arrays[a].second[j].shift);
+      }
+    if (delta) E.fix_shift("s->k.dl", k.dl);
+  }
   const std::string what = "RST of order " + std::to_string(N) + "; anti-windup " +
       (spec.anti_windup ? (spec.Ao.empty() ? "observer form, Ao = z^N" : "observer form, given Ao") : "off") +
       "; realization " + realization;
   const std::string api_lines =
       " * " + Nm + "_retune(&s, &k, u_a) swaps in new coefficients at a sample boundary, bumplessly at\n"
       " * rest (runtime::Rst::apply_staged); " + Nm + "_set_limits(&s, lo, hi) sets new limits (0: done,\n"
-      " * -1: refused).  The design's coefficients are " + Nm + "_COEFFS.";
+      " * -1: refused).  The design's coefficients are " + Nm + "_COEFFS." +
+      (fl ? std::string()
+          : "\n * Q31: every gain's shift is a constant of this code (" + Nm + "_COEFFS's); " + Nm + "_retune refuses a\n"
+            " * set in which a non-zero gain has another shift (regenerate for gains of other binades).");
   const std::string comment = comment_block(Nm, noted(origin, what, spec.u_min, spec.u_max), "RST, R u = T r - S y (runtime::Rst)",
                                             E.ctype(), spec.Ts, spec.y_full_scale, spec.u_full_scale, api_lines);
   const std::string types =
@@ -613,14 +690,22 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   c << "}\n\n";
   // retune: check, then the correction of runtime apply_staged(u_applied)
   // the delta form's check also reads the state: the step D in force must stay
-  c << "static int check(" << (delta ? "const " + S + "* s, " : std::string()) << "const " << Nm << "_coeffs* k) {\n  int ok = 1;\n  int j;\n  for (j = 0; j <= " << N
+  c << "static int check(" << (delta ? "const " + S + "* s, " : std::string()) << "const " << Nm << "_coeffs* k) {\n";
+  if (!fl)  // the shifts of the code, which a retuned set must keep (MISRA 8.9: at block scope)
+    c << "  static const int32_t SH_T[" << N1 << "] = {" << shifts[0] << "};\n  static const int32_t SH_MS[" << N1
+      << "] = {" << shifts[1] << "};\n  static const int32_t SH_MAO[" << N1 << "] = {" << shifts[2]
+      << "};\n  static const int32_t SH_G[" << N1 << "] = {" << shifts[3] << "};\n";
+  c << "  int ok = 1;\n  int j;\n  for (j = 0; j <= " << N
     << "; ++j) {\n";
   if (fl)
     c << "    if ((isfinite(k->t[j]) == 0) || (isfinite(k->ms[j]) == 0) || (isfinite(k->mao[j]) == 0) || "
          "(isfinite(k->g[j]) == 0)) {\n      ok = 0;\n    }\n";
-  else
+  else  // a zero gain's product is 0 at every shift in [1, 62]
     c << "    if ((k->t[j].sh < 1) || (k->t[j].sh > 62) || (k->ms[j].sh < 1) || (k->ms[j].sh > 62) ||\n"
-         "        (k->mao[j].sh < 1) || (k->mao[j].sh > 62) || (k->g[j].sh < 1) || (k->g[j].sh > 62)) {\n"
+         "        (k->mao[j].sh < 1) || (k->mao[j].sh > 62) || (k->g[j].sh < 1) || (k->g[j].sh > 62) ||\n"
+         "        ((k->t[j].m != 0) && (k->t[j].sh != SH_T[j])) || ((k->ms[j].m != 0) && (k->ms[j].sh != SH_MS[j])) ||\n"
+         "        ((k->mao[j].m != 0) && (k->mao[j].sh != SH_MAO[j])) || ((k->g[j].m != 0) && (k->g[j].sh != SH_G[j])) ||\n"
+         "        (k->t[j].m == INT32_MIN) || (k->ms[j].m == INT32_MIN) || (k->mao[j].m == INT32_MIN) || (k->g[j].m == INT32_MIN)) {\n"
          "      ok = 0;\n    }\n";
   c << "  }\n  if (!(k->u_min < k->u_max)) {\n    ok = 0;\n  }\n";
   if (delta)  // runtime::Rst::stage(): the delta step in force stays

@@ -150,8 +150,11 @@ std::vector<Step> script(bool pid, bool with_nan) {
   return s;
 }
 
+// refused: the generated C refuses the retune (a Q31 set of other shifts), so the runtime is
+// not retuned and the status is -1.
 template <class T>
-std::vector<std::string> pid_runtime(const Pid2Params& p, const Pid2Params& q, const std::vector<Step>& steps) {
+std::vector<std::string> pid_runtime(const Pid2Params& p, const Pid2Params& q, const std::vector<Step>& steps,
+                                     bool refused = false) {
   Pid2<T> C(p);
   Pid2Coeffs<T> k2;
   EXPECT_TRUE(derive<T>(q, k2).ok());
@@ -162,7 +165,7 @@ std::vector<std::string> pid_runtime(const Pid2Params& p, const Pid2Params& q, c
       case 1: C.reset(from_d<T>(s.a), from_d<T>(s.b), from_d<T>(s.c)); break;
       case 2: C.set_manual(from_d<T>(s.a)); break;
       case 3: C.set_auto(); break;
-      case 4: st = C.retune(k2).ok() ? 0 : -1; break;
+      case 4: st = !refused && C.retune(k2).ok() ? 0 : -1; break;
       case 5: st = C.set_limits(from_d<T>(s.a), from_d<T>(s.b)).ok() ? 0 : -1; break;
       case 6: C.reset(from_d<T>(s.a)); break;
       default: break;
@@ -175,7 +178,8 @@ std::vector<std::string> pid_runtime(const Pid2Params& p, const Pid2Params& q, c
 }
 
 template <class T, int N>
-std::vector<std::string> rst_runtime(const RstParams<N>& p, const RstParams<N>& q, const std::vector<Step>& steps) {
+std::vector<std::string> rst_runtime(const RstParams<N>& p, const RstParams<N>& q, const std::vector<Step>& steps,
+                                     bool refused = false) {
   Rst<T, N> C(p);
   RstCoeffs<T, N> k2;
   EXPECT_TRUE((derive<T, N>(q, k2).ok()));
@@ -183,7 +187,7 @@ std::vector<std::string> rst_runtime(const RstParams<N>& p, const RstParams<N>& 
   int st = 0;
   for (const Step& s : steps) {
     switch (s.op) {
-      case 4: st = C.stage(k2).ok() && C.apply_staged(from_d<T>(s.a)) ? 0 : -1; break;
+      case 4: st = !refused && C.stage(k2).ok() && C.apply_staged(from_d<T>(s.a)) ? 0 : -1; break;
       case 5: st = C.set_limits(from_d<T>(s.a), from_d<T>(s.b)).ok() ? 0 : -1; break;
       case 6: C.reset(); break;
       default: break;
@@ -208,19 +212,38 @@ Pid2Params pid_retuned() {
   return q;
 }
 
+// A retuned set whose Q31 gains keep every shift of pid_params()'s (the generated Q31 code has
+// them as constants and refuses others): the gains moved by a few per cent inside their binades.
+Pid2Params pid_retuned_same_shifts() {
+  Pid2Params q = pid_params();
+  q.Kp = 1.33; q.Ki = 2.6; q.Kd = 0.108; q.b = 0.69; q.c = 0.21;
+  return q;
+}
+
+bool same_q31_shifts(const Pid2Params& p, const Pid2Params& q) {
+  Pid2Coeffs<Q31> a, b;
+  EXPECT_TRUE(derive<Q31>(p, a).ok());
+  EXPECT_TRUE(derive<Q31>(q, b).ok());
+  const Q31Gain ga[] = {a.c0, a.c1, a.c1s, a.ad, a.gr, a.gy, a.bi, a.ar, a.wr, a.wy};
+  const Q31Gain gb[] = {b.c0, b.c1, b.c1s, b.ad, b.gr, b.gy, b.bi, b.ar, b.wr, b.wy};
+  for (int i = 0; i < 10; ++i)
+    if (ga[i].shift != gb[i].shift && ga[i].mant != 0 && gb[i].mant != 0) return false;
+  return true;
+}
+
 template <class T>
-void check_pid_api(Pid2Params p, codegen::CType type) {
-  Pid2Params q = pid_retuned();
+void check_pid_api(Pid2Params p, codegen::CType type, Pid2Params q = pid_retuned(), bool refused = false) {
   if (type == codegen::CType::q31) {  // every term of v inside u_full_scale (docs/runtime.md rule 4)
     p.u_full_scale = q.u_full_scale = 16.0;
     p.u_min = q.u_min = -0.8 * 16.0; p.u_max = q.u_max = 0.85 * 16.0;
+    EXPECT_EQ(same_q31_shifts(p, q), !refused);  // the premise of the case
   }
   const auto f = codegen::generate_c(p, type, "pid", {"test", "none", ""});
   const auto f2 = codegen::generate_c(q, type, "pid", {"test", "none", ""});
   const std::vector<Step> steps = script(true, type != codegen::CType::q31);
   const auto c = compile_and_run_c({{"pid", f}}, ops_driver("pid", type, true, coeffs_initializer(f2, "pid")),
                                    ops_input(steps, type), "-std=c99 -O2 -Wall -Wextra -pedantic -Werror");
-  expect_same_lines(c, pid_runtime<T>(p, q, steps));
+  expect_same_lines(c, pid_runtime<T>(p, q, steps, refused));
 }
 
 RstParams<3> rst_params(double scale) {
@@ -240,16 +263,18 @@ codegen::RstRuntimeParams runtime_params_of(const RstParams<3>& p) {
   return s;
 }
 
+// scale: S and T of the retuned set; Q31 keeps every shift at 1.02 and refuses 1.2's.
 template <class T>
-void check_rst_api(codegen::CType type, RstForm form = RstForm::coefficient) {
-  RstParams<3> p = rst_params(1.0), q = rst_params(1.2);
+void check_rst_api(codegen::CType type, RstForm form = RstForm::coefficient, double scale = 1.2,
+                   bool refused = false) {
+  RstParams<3> p = rst_params(1.0), q = rst_params(scale);
   p.form = q.form = form;
   const auto f = codegen::generate_c(runtime_params_of(p), type, "rst3", {"test", "none", ""});
   const auto f2 = codegen::generate_c(runtime_params_of(q), type, "rst3", {"test", "none", ""});
   const std::vector<Step> steps = script(false, type != codegen::CType::q31);
   const auto c = compile_and_run_c({{"rst3", f}}, ops_driver("rst3", type, false, coeffs_initializer(f2, "rst3")),
                                    ops_input(steps, type), "-std=c99 -O2 -Wall -Wextra -pedantic -Werror");
-  expect_same_lines(c, rst_runtime<T, 3>(p, q, steps));
+  expect_same_lines(c, rst_runtime<T, 3>(p, q, steps, refused));
 }
 
 // Every kind of generated file, in every type (name: kind_type).
@@ -289,19 +314,32 @@ std::vector<std::pair<std::string, codegen::CFiles>> every_generated_file() {
 
 TEST(CCodegenApi, Pid2DoubleEveryCallIdenticalToRuntime) { check_pid_api<double>(pid_params(), codegen::CType::f64); }
 TEST(CCodegenApi, Pid2FloatEveryCallIdenticalToRuntime) { check_pid_api<float>(pid_params(), codegen::CType::f32); }
-TEST(CCodegenApi, Pid2Q31EveryCallBitIdenticalToRuntime) { check_pid_api<Q31>(pid_params(), codegen::CType::q31); }
+TEST(CCodegenApi, Pid2Q31EveryCallBitIdenticalToRuntime) {
+  check_pid_api<Q31>(pid_params(), codegen::CType::q31, pid_retuned_same_shifts());
+}
+// The generated Q31 code has each gain's shift as a constant (the Cortex-M4 cost of a run-time
+// shift: 338 instructions per sample against 118, docs/benchmarks.md): a retune to gains of
+// other binades is refused (-1) and changes nothing; the runtime is general.
+TEST(CCodegenApi, Pid2Q31RetuneToOtherShiftsIsRefused) {
+  check_pid_api<Q31>(pid_params(), codegen::CType::q31, pid_retuned(), true);
+}
 TEST(CCodegenApi, Pid2WithRateLimitAndClamping) {
   Pid2Params p = pid_params();
   p.rate_max = 60.0; p.anti_windup = AntiWindup::clamping;
   check_pid_api<double>(p, codegen::CType::f64);
-  check_pid_api<Q31>(p, codegen::CType::q31);
+  Pid2Params q = pid_retuned_same_shifts();
+  q.rate_max = 60.0; q.anti_windup = AntiWindup::clamping;
+  check_pid_api<Q31>(p, codegen::CType::q31, q);
 }
 TEST(CCodegenApi, RstRetuneAndLimitsIdenticalToRuntime) {
   for (RstForm f : {RstForm::coefficient, RstForm::delta}) {
     check_rst_api<double>(codegen::CType::f64, f);
     check_rst_api<float>(codegen::CType::f32, f);
-    check_rst_api<Q31>(codegen::CType::q31, f);
+    check_rst_api<Q31>(codegen::CType::q31, f, 1.02);
   }
+}
+TEST(CCodegenApi, RstQ31RetuneToOtherShiftsIsRefused) {
+  check_rst_api<Q31>(codegen::CType::q31, RstForm::coefficient, 1.2, true);
 }
 
 // The generated files written into dir; their .c paths, space-separated.

@@ -179,6 +179,14 @@ foreach(img m4f m0 m0plus)
 endforeach()
 add_custom_target(target_images ALL DEPENDS ${_images})
 
+# What a sampling loop links of each generated controller: no function beyond its own and
+# memcpy/memset/__aeabi_lmul (no soft double or float, division, libm, printf or heap), and
+# its code within the bounds of code_size_bounds.txt (the Q31 regression of session 3: the
+# emitter had moved every gain's shift to run time, 668 -> 5304 B for the Q31 Pid2)
+add_test(NAME target_generated_code_size
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/code_size_check.sh ${TWODOF_TARGET_GEN}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/code_size_bounds.txt)
+
 # The toolchain files of cmake/ for users' projects, checked on a small one (toolchain_app):
 # configured, built, and its object's build attributes inspected (toolchain_check.sh).
 foreach(tc "m4f;arm-cortex-m4f.cmake;v7E-M;fp;" "m0;arm-cortex-m0.cmake;v6S-M;nofp;"
