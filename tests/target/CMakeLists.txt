@@ -17,7 +17,7 @@ target_link_libraries(target_record_vectors PRIVATE twodof twodof_cli_lib)
 target_compile_options(target_record_vectors PRIVATE -ffp-contract=off)
 
 set(TWODOF_TARGET_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
-set(TWODOF_TARGET_CTLS pid2 rst swpi smith)
+set(TWODOF_TARGET_CTLS pid2 rst swpi smith smith1)
 set(_gen_files ${TWODOF_TARGET_GEN}/target_cases.hpp ${TWODOF_TARGET_GEN}/vectors.hpp)
 foreach(ctl IN LISTS TWODOF_TARGET_CTLS)
   foreach(ty f64 f32 q31)
@@ -28,6 +28,7 @@ add_custom_command(OUTPUT ${_gen_files}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${TWODOF_TARGET_GEN}
   COMMAND target_record_vectors ${PROJECT_SOURCE_DIR} ${TWODOF_TARGET_GEN}
   DEPENDS target_record_vectors ${PROJECT_SOURCE_DIR}/examples/001_rst_worked_example.toml
+          ${PROJECT_SOURCE_DIR}/examples/001_smith.toml
           ${PROJECT_SOURCE_DIR}/examples/004_pmsm_speed.toml
   COMMENT "Recording the host runtime's samples for the Cortex-M images")
 

@@ -14,7 +14,9 @@
 //   swpi   the switching PI of examples/004_pmsm_speed.toml (both bands crossed) on the speed
 //          loop J dw/dt = Kt i - B w - T_L of tests/codegen, 0 -> 2000 -> 1000 rpm, load step;
 //   smith  the 2DOF Smith predictor (tap form) of tests/runtime/test_smith_2dof.cpp's hand
-//          case, plant 0.5/(z - 0.5) with d = 2, limits +-1.2, step, reversal, load step.
+//          case, plant 0.5/(z - 0.5) with d = 2, limits +-1.2, step, reversal, load step;
+//   smith1 the 1DOF Smith predictor `twodof codegen` emits for examples/001_smith.toml (bilinear
+//          inner design, d = 10 at Ts = 0.6 s) on its model z^-d B/A, limits +-0.4, step, load.
 // Compiled with -ffp-contract=off (tests/target/CMakeLists.txt), as the firmware is: the
 // float operations are then the same on both sides, so the float outputs must agree bit for
 // bit.  Usage: record_vectors SOURCE_DIR OUTDIR
@@ -49,6 +51,7 @@ namespace {
 constexpr int kSamples = 1200;   // per controller and type (the M0 image holds them in 256 KiB)
 constexpr int kRstOrder = 3;     // deg R of the 001 part-1 design
 constexpr int kSmithTaps = 8, kSmithCapacity = 8;
+constexpr int kSmith1Capacity = 16;  // 001_smith: u lags up to 15 (the paper's table)
 
 // ---- the samples ------------------------------------------------------------------------
 template <class T> std::uint32_t bits(T x);
@@ -138,7 +141,7 @@ RstCase rst_case(const std::string& src) {
   for (int i = 0; i <= kRstOrder; ++i) { c.p.R[i] = s.R[i]; c.p.S[i] = s.S[i]; c.p.T[i] = s.T[i]; }
   c.p.Ts = s.Ts; c.p.u_min = -0.5; c.p.u_max = 0.5;
   // S ~ 860 y: the partial sums need u_full_scale >> 860 y_full_scale (rule 4)
-  c.p.y_full_scale = 2.0; c.p.u_full_scale = 4096.0;
+  c.p.y_full_scale = 2.0; c.p.u_full_scale = 256.0;  // the G taps on e fit (64 saturated the Q31 loop)
   return c;
 }
 
@@ -165,6 +168,26 @@ SmithParams<kSmithTaps> smith_case() {
   p.Ts = s.Ts; p.u_min = -1.2; p.u_max = 1.2;
   p.y_full_scale = 2.0; p.u_full_scale = 8.0;  // docs/runtime.md rule 5's 2DOF Smith scaling
   return p;
+}
+
+struct Smith1Case { SmithParams<kSmithTaps> p; twodof::SmithPredictor P; };
+Smith1Case smith1_case(const std::string& src) {
+  const auto d = twodof::cli::run_design_file(src + "/examples/001_smith.toml");
+  const auto& P = std::get<twodof::SmithPredictor>(*d.design.controller);
+  if (P.two_dof()) throw std::runtime_error("smith1: the 001_smith design is not the 1DOF predictor");
+  const codegen::SmithRuntimeParams s = codegen::smith_runtime_params(P);  // what codegen emits
+  Smith1Case c{SmithParams<kSmithTaps>{}, P};
+  const auto put = [](const std::vector<SmithTap>& v, SmithTap* out, int& n) {
+    if (v.size() > kSmithTaps) throw std::runtime_error("smith1: more taps than kSmithTaps");
+    for (const SmithTap& t : v) {
+      if (t.lag >= kSmith1Capacity) throw std::runtime_error("smith1: a lag beyond kSmith1Capacity");
+      out[n++] = t;
+    }
+  };
+  put(s.F, c.p.F, c.p.nF); put(s.H, c.p.H, c.p.nH); put(s.G, c.p.G, c.p.nG);
+  c.p.Ts = s.Ts; c.p.u_min = -0.4; c.p.u_max = 0.4;  // the step needs 0.5 for a moment
+  c.p.y_full_scale = 2.0; c.p.u_full_scale = 256.0;  // the G taps on e fit (64 saturated the Q31 loop)
+  return c;
 }
 
 // ---- the loops ----------------------------------------------------------------------------
@@ -233,6 +256,23 @@ std::vector<Record> smith_loop(const SmithParams<kSmithTaps>& p) {
   return rec.rec;
 }
 
+template <class T>
+std::vector<Record> smith1_loop(const Smith1Case& c) {
+  Smith<T, kSmithTaps, kSmith1Capacity> C(c.p);
+  Recorder<T, Smith<T, kSmithTaps, kSmith1Capacity>> rec{C, c.p.y_full_scale, c.p.u_full_scale, {}};
+  DiscretePlant G(twodof::TransferFunction(c.P.B, c.P.A));  // the model B/A, then d samples of delay
+  std::vector<double> line(static_cast<std::size_t>(c.P.d) + 1, 0.0);
+  for (int k = 0; k < kSamples; ++k) {  // 720 s at 0.6 s: step at 6 s, load 0.1 at 360 s
+    const double r = k < 10 ? 0.0 : 1.0, load = k >= kSamples / 2 ? 0.1 : 0.0;
+    const double ua = rec.step(r, G.out(), [](double u) { return u; });
+    for (std::size_t i = line.size() - 1; i > 0; --i) line[i] = line[i - 1];
+    line[0] = ua + load;
+    G.step(line.back());
+  }
+  rec.check("smith1", c.p.u_max, 1, {kSamples / 2 - 1, kSamples - 1}, 0.01);
+  return rec.rec;
+}
+
 // ---- the files ----------------------------------------------------------------------------
 std::string hex(double x) {
   if (std::isinf(x)) return x > 0 ? "HUGE_VAL" : "-HUGE_VAL";
@@ -249,8 +289,24 @@ void write_file(const std::string& path, const std::string& text) {
 
 // Every field the cases set, in C++17 the target compiles (the others keep their defaults on
 // both sides).
+std::string smith_params_text(const char* fn, const SmithParams<kSmithTaps>& sm) {
+  std::ostringstream o;
+  o << "inline SmithParams<kSmithTaps> " << fn << "() {\n  SmithParams<kSmithTaps> p;\n";
+  const auto taps = [&o](const char* list, const SmithTap* t, int n) {
+    for (int i = 0; i < n; ++i)
+      o << "  p." << list << "[" << i << "] = SmithTap{" << t[i].lag << ", " << hex(t[i].coef) << "};\n";
+  };
+  taps("F", sm.F, sm.nF); taps("H", sm.H, sm.nH); taps("G", sm.G, sm.nG); taps("GT", sm.GT, sm.nGT);
+  o << "  p.nF = " << sm.nF << "; p.nH = " << sm.nH << "; p.nG = " << sm.nG << "; p.nGT = " << sm.nGT << ";\n"
+    << "  p.Ts = " << hex(sm.Ts) << "; p.u_min = " << hex(sm.u_min) << "; p.u_max = " << hex(sm.u_max) << ";\n"
+    << "  p.y_full_scale = " << hex(sm.y_full_scale) << "; p.u_full_scale = " << hex(sm.u_full_scale) << ";\n"
+    << "  p.anti_windup = " << (sm.anti_windup ? "true" : "false") << ";\n  return p;\n}\n";
+  return o.str();
+}
+
 std::string cases_header(const Pid2Params& pid, const RstParams<kRstOrder>& rst,
-                         const SwitchingPiParams& sw, const SmithParams<kSmithTaps>& sm) {
+                         const SwitchingPiParams& sw, const SmithParams<kSmithTaps>& sm,
+                         const SmithParams<kSmithTaps>& sm1) {
   std::ostringstream o;
   o << "// generated by tests/target/record_vectors.cpp: the parameters the host recorded with\n"
     << "#pragma once\n#include <cmath>\n#include \"twodof/runtime/pid2.hpp\"\n"
@@ -258,7 +314,7 @@ std::string cases_header(const Pid2Params& pid, const RstParams<kRstOrder>& rst,
     << "#include \"twodof/runtime/switching_pi.hpp\"\n"
     << "namespace target_cases {\nusing namespace twodof::runtime;\n"
     << "constexpr int kRstOrder = " << kRstOrder << ", kSmithTaps = " << kSmithTaps
-    << ", kSmithCapacity = " << kSmithCapacity << ";\n";
+    << ", kSmithCapacity = " << kSmithCapacity << ", kSmith1Capacity = " << kSmith1Capacity << ";\n";
   o << "inline Pid2Params pid2() {\n  Pid2Params p;\n"
     << "  p.Kp = " << hex(pid.Kp) << "; p.Ki = " << hex(pid.Ki) << "; p.Kd = " << hex(pid.Kd)
     << "; p.Tf = " << hex(pid.Tf) << "; p.b = " << hex(pid.b) << "; p.c = " << hex(pid.c) << ";\n"
@@ -283,16 +339,7 @@ std::string cases_header(const Pid2Params& pid, const RstParams<kRstOrder>& rst,
     << "  p.method = static_cast<Discretization>(" << int(sw.method) << ");\n"
     << "  p.anti_windup = static_cast<AntiWindup>(" << int(sw.anti_windup) << ");\n"
     << "  p.band_switch = static_cast<BandSwitch>(" << int(sw.band_switch) << ");\n  return p;\n}\n";
-  o << "inline SmithParams<kSmithTaps> smith() {\n  SmithParams<kSmithTaps> p;\n";
-  const auto taps = [&o](const char* list, const SmithTap* t, int n) {
-    for (int i = 0; i < n; ++i)
-      o << "  p." << list << "[" << i << "] = SmithTap{" << t[i].lag << ", " << hex(t[i].coef) << "};\n";
-  };
-  taps("F", sm.F, sm.nF); taps("H", sm.H, sm.nH); taps("G", sm.G, sm.nG); taps("GT", sm.GT, sm.nGT);
-  o << "  p.nF = " << sm.nF << "; p.nH = " << sm.nH << "; p.nG = " << sm.nG << "; p.nGT = " << sm.nGT << ";\n"
-    << "  p.Ts = " << hex(sm.Ts) << "; p.u_min = " << hex(sm.u_min) << "; p.u_max = " << hex(sm.u_max) << ";\n"
-    << "  p.y_full_scale = " << hex(sm.y_full_scale) << "; p.u_full_scale = " << hex(sm.u_full_scale) << ";\n"
-    << "  p.anti_windup = " << (sm.anti_windup ? "true" : "false") << ";\n  return p;\n}\n}  // namespace target_cases\n";
+  o << smith_params_text("smith", sm) << smith_params_text("smith1", sm1) << "}  // namespace target_cases\n";
   return o.str();
 }
 
@@ -338,7 +385,8 @@ int main(int argc, char** argv) {
     const RstCase rst = rst_case(src);
     const SwitchingPiParams sw = swpi_case(src);
     const SmithParams<kSmithTaps> sm = smith_case();
-    write_file(out + "/target_cases.hpp", cases_header(pid, rst.p, sw, sm));
+    const Smith1Case sm1 = smith1_case(src);
+    write_file(out + "/target_cases.hpp", cases_header(pid, rst.p, sw, sm, sm1.p));
     std::ostringstream v;
     v << "// generated by tests/target/record_vectors.cpp: r, y, u_applied, u of the host runtime\n"
       << "// (float: IEEE bit patterns; Q31: the raw value), " << kSamples << " samples each\n"
@@ -352,6 +400,8 @@ int main(int argc, char** argv) {
     vectors(v, "swpi_q31", swpi_loop<Q31>(sw));
     vectors(v, "smith_f32", smith_loop<float>(sm));
     vectors(v, "smith_q31", smith_loop<Q31>(sm));
+    vectors(v, "smith1_f32", smith1_loop<float>(sm1));
+    vectors(v, "smith1_q31", smith1_loop<Q31>(sm1));
     v << "}  // namespace target_vectors\n";
     write_file(out + "/vectors.hpp", v.str());
     const codegen::COrigin origin{"tests/target/record_vectors.cpp", "", "on-target check"};
@@ -362,6 +412,7 @@ int main(int argc, char** argv) {
       write_c(out, "rst_" + ty, codegen::generate_c(rst_spec_of(rst.p), t, "rst_" + ty, origin));
       write_c(out, "swpi_" + ty, codegen::generate_c(sw, t, "swpi_" + ty, origin));
       write_c(out, "smith_" + ty, codegen::generate_c(smith_spec_of(sm), t, "smith_" + ty, origin));
+      write_c(out, "smith1_" + ty, codegen::generate_c(smith_spec_of(sm1.p), t, "smith1_" + ty, origin));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "record_vectors: %s\n", e.what());

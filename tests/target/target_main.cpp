@@ -18,11 +18,13 @@ extern "C" {
 #include "pid2_f32.h"
 #include "rst_f32.h"
 #include "smith_f32.h"
+#include "smith1_f32.h"
 #include "swpi_f32.h"
 #endif
 #include "pid2_q31.h"
 #include "rst_q31.h"
 #include "smith_q31.h"
+#include "smith1_q31.h"
 #include "swpi_q31.h"
 }
 
@@ -119,6 +121,7 @@ void replay_c(Tally& t, const char* ctl, const char* type, void (*init)(S*), CT 
 
 template <class T> using RstN = Rst<T, target_cases::kRstOrder>;
 template <class T> using SmithN = Smith<T, target_cases::kSmithTaps, target_cases::kSmithCapacity>;
+template <class T> using Smith1N = Smith<T, target_cases::kSmithTaps, target_cases::kSmith1Capacity>;
 
 // One controller in type T (C type TY): the runtime, then the generated C.
 #define TWODOF_REPLAY_ONE(T, TY, CTL, CLASS, PARAMS)                                               \
@@ -134,6 +137,7 @@ template <class T> using SmithN = Smith<T, target_cases::kSmithTaps, target_case
     TWODOF_REPLAY_ONE(T, TY, rst, RstN, rst)                         \
     TWODOF_REPLAY_ONE(T, TY, swpi, SwitchingPi, switching_pi)        \
     TWODOF_REPLAY_ONE(T, TY, smith, SmithN, smith)                   \
+    TWODOF_REPLAY_ONE(T, TY, smith1, Smith1N, smith1)                \
   } while (0)
 
 }  // namespace
