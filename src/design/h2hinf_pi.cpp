@@ -51,25 +51,27 @@ cd eval_asc(const std::vector<double>& a, cd x) {
 }
 
 /// Strict Hurwitz test by the Routh array (eq 15: the paper's Routh-Hurwitz region).
-/// c: ascending coefficients, c.back() != 0.
+/// c: ascending coefficients, c[n] != 0.
 bool routh_hurwitz(const double* c, int n) {
-  // Rows of the Routh array from the highest power down; all first-column entries must have
-  // the sign of the leading coefficient.
-  std::array<double, 40> r0{}, r1{};
   if (n > 38) return false;
   const double lead = c[n];
-  int len = 0;
-  for (int k = n, i = 0; k >= 0; k -= 2, ++i) r0[static_cast<std::size_t>(i)] = c[k] / lead, len = i + 1;
-  for (int k = n - 1, i = 0; k >= 0; k -= 2, ++i) r1[static_cast<std::size_t>(i)] = c[k] / lead;
+  // Necessary: every coefficient has the leading one's sign (rejects most unstable gains
+  // before the array is built).
+  for (int k = 0; k < n; ++k)
+    if (!(c[k] / lead > 0.0)) return false;
+  // Rows of the Routh array from the highest power down, the last two kept (x: c_n, c_{n-2},
+  // ..., y: c_{n-1}, c_{n-3}, ..., zero beyond); every first-column entry must be positive.
+  double ra[21] = {}, rb[21] = {};
+  double *x = ra, *y = rb;
+  const int len = n / 2 + 1;
+  for (int i = 0; 2 * i <= n; ++i) x[i] = c[n - 2 * i] / lead;
+  for (int i = 0; 2 * i + 1 <= n; ++i) y[i] = c[n - 1 - 2 * i] / lead;
   for (int row = 1; row <= n; ++row) {
-    if (!(r1[0] > 0.0)) return false;
-    std::array<double, 40> r2{};
-    for (int i = 0; i + 1 < len; ++i) {
-      r2[static_cast<std::size_t>(i)] =
-          r0[static_cast<std::size_t>(i + 1)] - r0[0] / r1[0] * r1[static_cast<std::size_t>(i + 1)];
-    }
-    r0 = r1;
-    r1 = r2;
+    if (!(y[0] > 0.0)) return false;
+    const double m = x[0] / y[0];
+    for (int i = 0; i + 1 < len; ++i) x[i] = x[i + 1] - m * y[i + 1];  // the next row, over x
+    x[len - 1] = 0.0;
+    std::swap(x, y);
   }
   return true;
 }
@@ -93,48 +95,55 @@ class IseSolver {
         m_[static_cast<std::size_t>(i * n_ + j)] = 2.0 * ((j % 2) ? -1.0 : 1.0) * a[static_cast<std::size_t>(k)];
       }
     }
-    // LU with partial pivoting.
-    piv_.resize(static_cast<std::size_t>(n_));
+    // ||x/a||^2 = f_{n-1}/a_n is linear in the right-hand side: f_{n-1} = l . rhs with
+    // M^T l = e_{n-1}.  One solve per denominator (Gaussian elimination with partial
+    // pivoting on M^T), then every inner product is a dot product.
+    mt_.assign(static_cast<std::size_t>(n_ * n_), 0.0);
+    for (int r = 0; r < n_; ++r)
+      for (int c = 0; c < n_; ++c) mt_[static_cast<std::size_t>(r * n_ + c)] = at(c, r);
+    l_.assign(static_cast<std::size_t>(n_), 0.0);
+    l_[static_cast<std::size_t>(n_ - 1)] = 1.0;
+    auto T = [&](int r, int c) -> double& { return mt_[static_cast<std::size_t>(r * n_ + c)]; };
     ok_ = true;
     for (int col = 0; col < n_; ++col) {
       int p = col;
       for (int r = col + 1; r < n_; ++r)
-        if (std::abs(at(r, col)) > std::abs(at(p, col))) p = r;
-      piv_[static_cast<std::size_t>(col)] = p;
-      if (at(p, col) == 0.0) {
+        if (std::abs(T(r, col)) > std::abs(T(p, col))) p = r;
+      if (T(p, col) == 0.0) {
         ok_ = false;
         return;
       }
-      if (p != col)
-        for (int c = 0; c < n_; ++c) std::swap(at(p, c), at(col, c));
+      if (p != col) {
+        for (int c = 0; c < n_; ++c) std::swap(T(p, c), T(col, c));
+        std::swap(l_[static_cast<std::size_t>(p)], l_[static_cast<std::size_t>(col)]);
+      }
       for (int r = col + 1; r < n_; ++r) {
-        at(r, col) /= at(col, col);
-        for (int c = col + 1; c < n_; ++c) at(r, c) -= at(r, col) * at(col, c);
+        const double f = T(r, col) / T(col, col);
+        if (f == 0.0) continue;
+        for (int c = col; c < n_; ++c) T(r, c) -= f * T(col, c);
+        l_[static_cast<std::size_t>(r)] -= f * l_[static_cast<std::size_t>(col)];
       }
     }
+    for (int r = n_ - 1; r >= 0; --r) {
+      double v = l_[static_cast<std::size_t>(r)];
+      for (int c = r + 1; c < n_; ++c) v -= T(r, c) * l_[static_cast<std::size_t>(c)];
+      l_[static_cast<std::size_t>(r)] = v / T(r, r);
+    }
+    for (double& v : l_) v /= an_;
   }
   bool ok() const { return ok_; }
   /// (1/2pi) int x(jw) y(-jw)/|a(jw)|^2 dw (symmetric bilinear form); deg x, y < n.
-  double inner(const std::vector<double>& x, const std::vector<double>& y) {
-    rhs_.assign(static_cast<std::size_t>(n_), 0.0);
+  double inner(const std::vector<double>& x, const std::vector<double>& y) const {
+    // Row i of the right-hand side is the s^(2i) coefficient of (x(s) y(-s) + x(-s) y(s))/2.
+    double v = 0.0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      for (std::size_t j = 0; j < y.size(); ++j) {
-        const std::size_t k = i + j;
-        if (k % 2 != 0 || k / 2 >= static_cast<std::size_t>(n_)) continue;
-        rhs_[k / 2] += 0.5 * (((j % 2) ? -1.0 : 1.0) + ((i % 2) ? -1.0 : 1.0)) * x[i] * y[j];
+      for (std::size_t j = (i % 2); j < y.size(); j += 2) {  // i + j even
+        const std::size_t k = (i + j) / 2;
+        if (k >= static_cast<std::size_t>(n_)) break;
+        v += ((j % 2) ? -1.0 : 1.0) * x[i] * y[j] * l_[k];
       }
     }
-    // P b first (all row interchanges, in order), then L y = P b, then U f = y.
-    for (int col = 0; col < n_; ++col)
-      std::swap(rhs_[static_cast<std::size_t>(col)], rhs_[static_cast<std::size_t>(piv_[static_cast<std::size_t>(col)])]);
-    for (int col = 0; col < n_; ++col)
-      for (int r = col + 1; r < n_; ++r) rhs_[static_cast<std::size_t>(r)] -= at(r, col) * rhs_[static_cast<std::size_t>(col)];
-    for (int r = n_ - 1; r >= 0; --r) {
-      double s = rhs_[static_cast<std::size_t>(r)];
-      for (int c = r + 1; c < n_; ++c) s -= at(r, c) * rhs_[static_cast<std::size_t>(c)];
-      rhs_[static_cast<std::size_t>(r)] = s / at(r, r);
-    }
-    return rhs_[static_cast<std::size_t>(n_ - 1)] / an_;
+    return v;
   }
 
  private:
@@ -142,8 +151,7 @@ class IseSolver {
   int n_ = 0;
   double an_ = 1.0;
   bool ok_ = false;
-  std::vector<double> m_, rhs_;
-  std::vector<int> piv_;
+  std::vector<double> m_, mt_, l_;
 };
 
 /// The plant data of one design problem, in ascending coefficients.
@@ -153,13 +161,17 @@ struct Problem {
   double k1 = 1.0, k2 = 1.0;
   // dc = d0 s + n (Kwp s + Ki), degree N = deg d0 + 1.
   std::vector<double> dc(double Kwp, double Ki) const {
-    std::vector<double> c(d0.size() + 1, 0.0);
+    std::vector<double> c;
+    dc_into(Kwp, Ki, c);
+    return c;
+  }
+  void dc_into(double Kwp, double Ki, std::vector<double>& c) const {
+    c.assign(d0.size() + 1, 0.0);
     for (std::size_t k = 0; k < d0.size(); ++k) c[k + 1] += d0[k];
     for (std::size_t k = 0; k < n.size(); ++k) {
       c[k] += n[k] * Ki;
       c[k + 1] += n[k] * Kwp;
     }
-    return c;
   }
 };
 
@@ -247,38 +259,55 @@ class E2Kernel {
   double direct(double Kup, double Kwp, double Ki) {
     const Quad q = at(Kwp, Ki);
     if (!std::isfinite(q.c0)) return kInf;
-    std::vector<double> num = a_;
-    for (std::size_t k = 0; k < b_.size(); ++k) num[k] += Kup * b_[k];
-    const double v = ise_.inner(num, num) + pr_.k1 * ed_val_;
+    return value(Kup);
+  }
+  /// direct() at the (Kwp, Ki) of the last at() that was stable: its factorization reused.
+  double value(double Kup) {
+    num_ = a_;
+    for (std::size_t k = 0; k < b_.size(); ++k) num_[k] += Kup * b_[k];
+    const double v = ise_.inner(num_, num_) + pr_.k1 * ed_val_;
     return v >= 0.0 ? v : kInf;
+  }
+  /// E2 at Kup for the quadratic q of a point: from q where its terms cancel by less than
+  /// 3 digits (so 1e-13 relative), else direct() (which factors that point again).
+  double value_at(const Quad& q, double Kup, double Kwp, double Ki) {
+    const double v = q.e2(Kup);
+    return well_conditioned(q, Kup, v) ? v : direct(Kup, Kwp, Ki);
+  }
+  /// value_at for the q of the last at() (its factorization reused when q will not do).
+  double value_here(const Quad& q, double Kup) {
+    const double v = q.e2(Kup);
+    return well_conditioned(q, Kup, v) ? v : value(Kup);
   }
   Quad at(double Kwp, double Ki) {
     Quad q;
-    const std::vector<double> dc = pr_.dc(Kwp, Ki);
-    if (!routh_hurwitz(dc.data(), static_cast<int>(dc.size()) - 1)) return q;
+    pr_.dc_into(Kwp, Ki, dc_);
+    if (!routh_hurwitz(dc_.data(), static_cast<int>(dc_.size()) - 1)) return q;
     // Eu numerator: d0 + n (Kwp - Kup) = (d0 + n Kwp) + Kup (-n)   [times d00 if needed]
-    std::vector<double> a = pr_.d0;
-    for (std::size_t k = 0; k < pr_.n.size(); ++k) a[k] += pr_.n[k] * Kwp;
+    a_ = pr_.d0;
+    for (std::size_t k = 0; k < pr_.n.size(); ++k) a_[k] += pr_.n[k] * Kwp;
     if (pr_.same_den) {
-      ise_.factor(dc);
+      ise_.factor(dc_);
     } else {
-      a = mul_asc(a, pr_.d00);
-      ise_.factor(mul_asc(dc, pr_.d00));
+      a_ = mul_asc(a_, pr_.d00);
+      ise_.factor(mul_asc(dc_, pr_.d00));
     }
     if (!ise_.ok()) return q;
-    const double ed = ise_.inner(ed_, ed_);
-    a_ = a;
-    ed_val_ = ed;
-    q.c0 = ise_.inner(a, a) + pr_.k1 * ed;
-    q.c1 = ise_.inner(a, b_);
+    ed_val_ = ise_.inner(ed_, ed_);
+    q.c0 = ise_.inner(a_, a_) + pr_.k1 * ed_val_;
+    q.c1 = ise_.inner(a_, b_);
     q.c2 = ise_.inner(b_, b_);
     if (!(q.c2 > 0.0) || !std::isfinite(q.c0)) q.c0 = kInf;
     return q;
   }
 
  private:
+  static bool well_conditioned(const Quad& q, double Kup, double v) {
+    const double terms = std::abs(q.c0) + 2.0 * std::abs(q.c1 * Kup) + q.c2 * Kup * Kup;
+    return v > 0.0 && terms <= 1e3 * v;
+  }
   const Problem& pr_;
-  std::vector<double> b_, ed_, a_;
+  std::vector<double> b_, ed_, a_, num_, dc_;
   double ed_val_ = 0.0;
   IseSolver ise_;
 };
@@ -297,47 +326,70 @@ TransferFunction spectral_factor_tf(const Problem& pr, const ChoParkGains& g) {
   return TransferFunction(spectral_factor(N), from_asc(den));
 }
 
-double einf_exact(const Problem& pr, const ChoParkGains& g) {
-  return hinfnorm_polynomial(spectral_factor_tf(pr, g)).gain;
+NormPeak einf_peak(const Problem& pr, const ChoParkGains& g) {
+  return hinfnorm_polynomial(spectral_factor_tf(pr, g));
 }
+
+double einf_exact(const Problem& pr, const ChoParkGains& g) { return einf_peak(pr, g).gain; }
+
+/// sqrt(|Ru(jw)|^2 + k2^2 |Rw(jw)|^2) at one frequency (w = inf: |Kup|): a lower bound of Einf.
+double einf_at(const Problem& pr, const ChoParkGains& g, double w) {
+  if (!std::isfinite(w)) return std::abs(g.Kup);
+  const cd s(0.0, w), d0 = eval_asc(pr.d0, s), dw = g.Kwp * s + g.Ki;
+  const cd dc = s * d0 + eval_asc(pr.n, s) * dw;
+  const cd p0d0 = eval_asc(pr.n0, s) * d0 / eval_asc(pr.d00, s);
+  return std::sqrt((std::norm(d0 * (g.Kup * s + g.Ki)) + pr.k2 * pr.k2 * std::norm(p0d0 * dw)) /
+                   std::norm(dc));
+}
+
+/// A value of the refinement's searches: (primary, secondary) and the primary's peak
+/// frequency (Einf's; 0 when not known).
+struct Eval {
+  double first = kInf, second = kInf, w = 0.0;
+};
 
 /// A lower bound of Einf: |Ru|^2 + k2^2 |Rw|^2 at w = 0, w -> inf and sampled frequencies.
 class EinfBound {
  public:
-  EinfBound(const Problem& pr, double w_scale) : pr_(pr) {
+  EinfBound(const Problem& pr, double w_scale) {
     constexpr int K = 41;
     for (int k = 0; k < K; ++k) {
       const double w = w_scale * std::pow(10.0, -2.0 + 4.0 * k / (K - 1));
       const cd s(0.0, w);
-      Sample smp;
-      smp.s = s;
-      smp.d0 = eval_asc(pr.d0, s);
-      smp.n = eval_asc(pr.n, s);
-      smp.p0d0 = eval_asc(pr.n0, s) * smp.d0 / eval_asc(pr.d00, s);
-      samples_.push_back(smp);
+      const cd d0 = eval_asc(pr.d0, s), n = eval_asc(pr.n, s), sd0 = s * d0;
+      const cd p0d0 = eval_asc(pr.n0, s) * d0 / eval_asc(pr.d00, s);
+      samples_.push_back({w, w * w, sd0.real(), sd0.imag(), n.real(), n.imag(), std::norm(d0),
+                          pr.k2 * pr.k2 * std::norm(p0d0)});
     }
-    dc0_ru_ = pr.d0[0] / pr.n[0];
-    dc0_rw_ = pr.n0[0] / pr.d00[0] * pr.d0[0] / pr.n[0];
+    // At w = 0: Ru(0) = d0(0)/n(0), Rw(0) = P0(0) d0(0)/n(0), whatever the gains; with the
+    // load at the plant input P0 d0 = n0 (an integrator of P cancels: 1/(s (0.5 s + 1)) has
+    // Rw(0) = 1, which P0(0) d0(0) would make 0 * inf).  Not finite: no floor (0 bounds too).
+    const double ru0 = pr.d0[0] / pr.n[0];
+    const double rw0 = (pr.same_den ? pr.n0[0] : pr.n0[0] / pr.d00[0] * pr.d0[0]) / pr.n[0];
+    dc0_floor_ = ru0 * ru0 + pr.k2 * pr.k2 * rw0 * rw0;
+    if (!std::isfinite(dc0_floor_)) dc0_floor_ = 0.0;
   }
+  /// |Ru|^2 + k2^2 |Rw|^2 = (|d0|^2 |Kup s + Ki|^2 + k2^2 |P0 d0|^2 |Kwp s + Ki|^2)/|dc|^2 at
+  /// every sample (dc = s d0 + n (Kwp s + Ki)): real arithmetic on the samples' constants.
   double operator()(const ChoParkGains& g) const {
-    const double k22 = pr_.k2 * pr_.k2;
-    double best = std::max(dc0_ru_ * dc0_ru_ + k22 * dc0_rw_ * dc0_rw_, g.Kup * g.Kup);
+    double best = std::max(dc0_floor_, g.Kup * g.Kup);
+    const double ki2 = g.Ki * g.Ki, kup2 = g.Kup * g.Kup, kwp2 = g.Kwp * g.Kwp;
     for (const auto& smp : samples_) {
-      const cd dw = g.Kwp * smp.s + g.Ki;
-      const cd dc = smp.s * smp.d0 + smp.n * dw;
-      const cd ru = smp.d0 * (g.Kup * smp.s + g.Ki) / dc;
-      const cd rw = smp.p0d0 * dw / dc;
-      best = std::max(best, std::norm(ru) + k22 * std::norm(rw));
+      const double zi = smp.w * g.Kwp;  // Kwp s + Ki = Ki + j zi
+      const double dr = smp.sd0r + smp.nr * g.Ki - smp.ni * zi;
+      const double di = smp.sd0i + smp.nr * zi + smp.ni * g.Ki;
+      const double num = smp.ru2 * (kup2 * smp.w2 + ki2) + smp.rw2 * (ki2 + kwp2 * smp.w2);
+      best = std::max(best, num / (dr * dr + di * di));
     }
     return std::sqrt(best);
   }
 
  private:
   struct Sample {
-    cd s, d0, n, p0d0;
+    double w, w2, sd0r, sd0i, nr, ni, ru2, rw2;  ///< s = jw; s d0, n; |d0|^2, k2^2 |P0 d0|^2
   };
-  const Problem& pr_;
   std::vector<Sample> samples_;
+  double dc0_floor_ = 0.0;  ///< |Ru(0)|^2 + k2^2 |Rw(0)|^2, the same for every gain
   double dc0_ru_ = 0.0, dc0_rw_ = 0.0;
 };
 
@@ -359,13 +411,15 @@ bool better(double einf, double e2, double best_einf, double best_e2) {
 /// Compass (pattern) search on (Kwp, Ki) from x0 with initial step h down to h_min.
 /// f returns (primary, secondary); lexicographic minimization with `better`.  At most
 /// kMaxEvaluations evaluations (a guard: *exhausted is set when they ran out).
+/// f(Kwp, Ki, incumbent) returns an Eval; incumbent (null at the start) is the current point's,
+/// for f to cut an evaluation short when the point cannot be accepted.
 template <class F>
 std::array<double, 2> pattern_search(F f, std::array<double, 2> x, double h, double h_min,
                                      bool* exhausted) {
   constexpr int kMaxEvaluations = 20000;
   int evaluations = 1;
   const double h_start = h;
-  auto fx = f(x[0], x[1]);
+  Eval fx = f(x[0], x[1], nullptr);
   while (h > h_min) {
     if (evaluations > kMaxEvaluations) {
       *exhausted = true;
@@ -377,7 +431,7 @@ std::array<double, 2> pattern_search(F f, std::array<double, 2> x, double h, dou
                                        {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
     for (const auto& d : dirs) {
       const std::array<double, 2> y{x[0] + h * d[0], x[1] + h * d[1]};
-      const auto fy = f(y[0], y[1]);
+      const Eval fy = f(y[0], y[1], &fx);
       // `better` with the primary never rising: its tie tolerance alone is not transitive
       // (a primary creeping up within it while the secondary falls can cycle).
       if (better(fy.first, fy.second, fx.first, fx.second) && fy.first <= fx.first) {
@@ -610,35 +664,95 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
     if (opt.progress) opt.progress(std::clamp(f, 0.0, 1.0));
   };
 
-  // Pass 1: the E2 quadratic in Kup at every stable grid point (Kwp, Ki).
+  // Pass 1: the E2 quadratic in Kup at the stable grid points (Kwp, Ki) that matter.  Only
+  // the points with min E2 <= min E2 + max alpha can enter a row (pass 2), so the grid is
+  // visited coarse to fine: every c-th point in both directions (c so that about 1000 are),
+  // a descent on the grid from the coarse minimum to the grid's minimum, then a flood fill of
+  // the grid points whose E2 is within max alpha of it, from every coarse point that is.  It
+  // finds every such point connected to a coarse one (the sublevel sets of E2 are one valley
+  // around its minimum: the exhaustive scan of the paper's 64000-point box gave the same rows
+  // in Tables 1 and 2), at a fraction of the box's points.
   struct Point {
     double Kwp, Ki;
     Quad q;
     double e2min;  ///< min over the Kup grid
   };
   std::vector<Point> pts;
-  pts.reserve(static_cast<std::size_t>(std::max(0.0, npts)));
+  pts.reserve(static_cast<std::size_t>(std::max(0.0, npts)));  // (only the used part is touched)
   E2Kernel e2k(pr);
-  double best_e2 = kInf;
+  const long width = i_hi - i_lo + 1;
+  // slot[(i - i_lo) + width (j - 1)]: -1 not visited, -2 unstable or beyond the limit, else
+  // the index into pts.
+  std::vector<int> slot(static_cast<std::size_t>(std::max(0.0, npts)), -1);
+  auto visit = [&](long i, long j) -> int {
+    if (i < i_lo || i > i_hi || j < 1 || j > j_hi) return -2;
+    int& sl = slot[static_cast<std::size_t>((i - i_lo) + width * (j - 1))];
+    if (sl != -1) return sl;
+    sl = -2;
+    const double Kwp = static_cast<double>(i) * h, Ki = static_cast<double>(j) * h;
+    if (!searched(Kwp, Ki)) return sl;
+    const Quad q = e2k.at(Kwp, Ki);
+    if (!std::isfinite(q.c0)) return sl;
+    const double e2 = e2k.value_here(q, std::round(q.vertex() / h) * h);
+    if (!std::isfinite(e2)) return sl;
+    pts.push_back({Kwp, Ki, q, e2});
+    sl = static_cast<int>(pts.size()) - 1;
+    return sl;
+  };
+  static constexpr long kNeighbours[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                             {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+  const long c = std::max(1L, static_cast<long>(std::ceil(std::sqrt(std::max(0.0, npts) / 1000.0))));
+  std::vector<std::pair<long, long>> coarse;
+  for (long i = i_lo; i <= i_hi; i += c)
+    for (long j = 1; j <= j_hi; j += c)
+      if (visit(i, j) >= 0) coarse.push_back({i, j});
+  report(0.1);
+  auto grid_of = [&](const Point& p) {
+    return std::pair<long, long>{std::lround(p.Kwp / h), std::lround(p.Ki / h)};
+  };
   std::size_t best_idx = 0;
-  for (long i = i_lo; i <= i_hi; ++i) {
-    const double Kwp = static_cast<double>(i) * h;
-    for (long j = 1; j <= j_hi; ++j) {
-      const double Ki = static_cast<double>(j) * h;
-      if (!searched(Kwp, Ki)) continue;
-      const Quad q = e2k.at(Kwp, Ki);
-      if (!std::isfinite(q.c0)) continue;
-      const double Kg = std::round(q.vertex() / h) * h;
-      Point p{Kwp, Ki, q, e2k.direct(Kg, Kwp, Ki)};
-      if (!std::isfinite(p.e2min)) continue;
-      if (p.e2min < best_e2) {
-        best_e2 = p.e2min;
-        best_idx = pts.size();
+  double best_e2 = kInf;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    if (pts[k].e2min < best_e2) best_e2 = pts[k].e2min, best_idx = k;
+  if (!pts.empty()) {  // descent to the grid minimum (steepest of the 8 neighbours)
+    for (bool moved = true; moved;) {
+      moved = false;
+      const auto [i0, j0] = grid_of(pts[best_idx]);
+      std::size_t next = best_idx;
+      for (const auto& d : kNeighbours) {
+        const int k = visit(i0 + d[0], j0 + d[1]);
+        if (k >= 0 && pts[static_cast<std::size_t>(k)].e2min < pts[next].e2min)
+          next = static_cast<std::size_t>(k);
       }
-      pts.push_back(p);
+      if (next != best_idx) best_idx = next, moved = true;
     }
-    report(0.5 * static_cast<double>(i - i_lo + 1) / static_cast<double>(i_hi - i_lo + 1));
+    best_e2 = pts[best_idx].e2min;
+    double alpha_max = 0.0;
+    for (double a : opt.alphas) alpha_max = std::max(alpha_max, a);
+    auto within = [&](double e2) {
+      return e2 <= best_e2 + alpha_max + 1e-12 * std::max(1.0, best_e2);
+    };
+    std::vector<std::pair<long, long>> todo;
+    for (const auto& ij : coarse)
+      if (within(pts[static_cast<std::size_t>(visit(ij.first, ij.second))].e2min)) todo.push_back(ij);
+    todo.push_back(grid_of(pts[best_idx]));
+    std::vector<char> expanded(slot.size(), 0);
+    while (!todo.empty()) {
+      const auto [i0, j0] = todo.back();
+      todo.pop_back();
+      char& ex = expanded[static_cast<std::size_t>((i0 - i_lo) + width * (j0 - 1))];
+      if (ex) continue;
+      ex = 1;
+      for (const auto& d : kNeighbours) {
+        const int k = visit(i0 + d[0], j0 + d[1]);
+        if (k < 0) continue;
+        const Point& p = pts[static_cast<std::size_t>(k)];
+        if (p.e2min < best_e2) best_e2 = p.e2min, best_idx = static_cast<std::size_t>(k);
+        if (within(p.e2min)) todo.push_back({i0 + d[0], j0 + d[1]});
+      }
+    }
   }
+  report(0.5);
   if (pts.empty()) {  // the region is not empty (h2hinf_region_box), but thin or cut off
     throw std::invalid_argument(
         std::string(box.limited ? "max_bandwidth" : "resolution") + ": no grid point (Kwp, Ki) "
@@ -657,16 +771,23 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
   for (const auto& z : P.poles()) wscale = std::max(wscale, std::abs(z));
   const EinfBound lower(pr, wscale);
 
-  // Pass 2: per alpha, the Kup nearest 0 of the admissible grid interval at every point.
+  // Pass 2: per alpha, the Kup nearest 0 of the admissible grid interval at every point, and
+  // Einf's lower bound there; Einf exactly only where that bound can beat the best so far,
+  // in increasing order of it.  The candidate of the lowest bound gives the first best: only
+  // the candidates whose bound is below its Einf are kept and sorted.
+  struct Cand {
+    double lb, e2;
+    ChoParkGains g;
+  };
+  std::vector<double> cand_lb(pts.size()), cand_e2(pts.size()), cand_K(pts.size());
+  std::vector<Cand> cands;
   for (std::size_t ia = 0; ia < opt.alphas.size(); ++ia) {
     const double alpha = opt.alphas[ia];
     const double bound = best_e2 + alpha + 1e-12 * std::max(1.0, best_e2);
-    struct Cand {
-      double lb, e2;
-      ChoParkGains g;
-    };
-    std::vector<Cand> cands;
-    for (const Point& p : pts) {
+    std::size_t first = pts.size();
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const Point& p = pts[k];
+      cand_lb[k] = kInf;
       if (p.e2min > bound) continue;
       const auto [lo, hi] = admissible(p.q, bound);
       double K;
@@ -677,14 +798,23 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
       } else {
         K = std::floor(hi / h + 1e-9) * h;
       }
-      double e2 = e2k.direct(K, p.Kwp, p.Ki);
+      double e2 = e2k.value_at(p.q, K, p.Kwp, p.Ki);
       if (e2 > bound) {  // rounding at the interval's end: fall back to the grid minimum
         K = std::round(p.q.vertex() / h) * h;
         e2 = p.e2min;
       }
       if (!(e2 <= bound)) continue;
-      const ChoParkGains g{K, p.Kwp, p.Ki};
-      cands.push_back({lower(g), e2, g});
+      cand_lb[k] = lower({K, p.Kwp, p.Ki});
+      cand_e2[k] = e2;
+      cand_K[k] = K;
+      if (first == pts.size() || cand_lb[k] < cand_lb[first]) first = k;
+    }
+    cands.clear();
+    if (first < pts.size()) {
+      const double e0 = einf_exact(pr, {cand_K[first], pts[first].Kwp, pts[first].Ki});
+      const double keep = e0 + 1e-9 * std::max(1.0, e0);
+      for (std::size_t k = 0; k < pts.size(); ++k)
+        if (cand_lb[k] <= keep) cands.push_back({cand_lb[k], cand_e2[k], {cand_K[k], pts[k].Kwp, pts[k].Ki}});
     }
     std::sort(cands.begin(), cands.end(),
               [](const Cand& a, const Cand& b) { return a.lb < b.lb; });
@@ -720,17 +850,17 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
       return x;
     };
     bool exhausted = false;
-    auto e2_at = [&](double kwp, double ki) -> std::pair<double, double> {
+    auto e2_at = [&](double kwp, double ki, const Eval*) -> Eval {
       const auto [Kwp, Ki] = onto_limit({kwp, ki});
-      if (!searched(Kwp, Ki)) return {kInf, kInf};
+      if (!searched(Kwp, Ki)) return {};
       const Quad q = ek.at(Kwp, Ki);
-      if (!std::isfinite(q.c0)) return {kInf, kInf};
-      return {ek.direct(q.vertex(), Kwp, Ki), 0.0};
+      if (!std::isfinite(q.c0)) return {};
+      return {ek.value(q.vertex()), 0.0};
     };
     const Point& p0 = pts[best_idx];
     const auto xm = onto_limit(pattern_search(e2_at, {p0.Kwp, p0.Ki}, h, 1e-7, &exhausted));
     const Quad qm = ek.at(xm[0], xm[1]);
-    res.E2_min_exact = ek.direct(qm.vertex(), xm[0], xm[1]);
+    res.E2_min_exact = ek.value(qm.vertex());
     for (std::size_t ia = 0; ia < res.grid.size(); ++ia) {
       const double alpha = res.grid[ia].alpha;
       const double bound = res.E2_min_exact + alpha;
@@ -740,24 +870,33 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
         if (lo <= 0.0 && hi >= 0.0) return 0.0;
         return lo > 0.0 ? lo : hi;
       };
-      auto f = [&](double kwp, double ki) -> std::pair<double, double> {
+      // A step is accepted only if its Einf does not exceed the current point's (see
+      // pattern_search), so where the gain at the current point's peak frequency already
+      // does (a lower bound of Einf), that bound stands in for the exact norm: the search
+      // takes the same path with most of its norms skipped.
+      auto f = [&](double kwp, double ki, const Eval* incumbent) -> Eval {
         const auto [Kwp, Ki] = onto_limit({kwp, ki});
-        if (!searched(Kwp, Ki)) return {kInf, kInf};
+        if (!searched(Kwp, Ki)) return {};
         const Quad q = ek.at(Kwp, Ki);
-        if (!std::isfinite(q.c0)) return {kInf, kInf};
+        if (!std::isfinite(q.c0)) return {};
         const double K = kup_for(q);
-        if (!std::isfinite(K)) return {kInf, kInf};
-        const double e2 = ek.direct(K, Kwp, Ki);
-        if (!(e2 <= bound * (1.0 + 1e-9))) return {kInf, kInf};
-        return {einf_exact(pr, {K, Kwp, Ki}), e2};
+        if (!std::isfinite(K)) return {};
+        const double e2 = ek.value(K);
+        if (!(e2 <= bound * (1.0 + 1e-9))) return {};
+        if (incumbent && std::isfinite(incumbent->first) && incumbent->w > 0.0) {
+          const double lb = einf_at(pr, {K, Kwp, Ki}, incumbent->w);
+          if (lb > incumbent->first) return {lb, e2, 0.0};
+        }
+        const NormPeak np = einf_peak(pr, {K, Kwp, Ki});
+        return {np.gain, e2, np.frequency};
       };
       TradeoffRow row;
       row.alpha = alpha;
       std::array<double, 2> x{xm[0], xm[1]};
       if (alpha > 0.0) {
         // Start from the better of the grid row and the E2 minimizer.
-        const auto fg = f(res.grid[ia].gains.Kwp, res.grid[ia].gains.Ki);
-        const auto fm = f(xm[0], xm[1]);
+        const Eval fg = f(res.grid[ia].gains.Kwp, res.grid[ia].gains.Ki, nullptr);
+        const Eval fm = f(xm[0], xm[1], nullptr);
         if (better(fg.first, fg.second, fm.first, fm.second))
           x = {res.grid[ia].gains.Kwp, res.grid[ia].gains.Ki};
         x = onto_limit(pattern_search(f, x, h, 1e-6, &exhausted));

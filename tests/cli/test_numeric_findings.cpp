@@ -85,7 +85,7 @@ TEST(NumericFindings, H2HinfPiDesignsForUnboundedRegionsWithinTheBandwidthLimit)
   };
   for (const Case& c : {Case{"[1.0]", "[1.0, 1.0]", 4.0}, Case{"[1.0]", "[1.0, -1.0]", 4.0},
                         Case{"[1.0]", "[0.5, 1.0, 0.0]", 8.0}}) {
-    const fs::path spec = h2hinf_spec(c.num, c.den, "resolution = 0.25\n");
+    const fs::path spec = h2hinf_spec(c.num, c.den);
     const auto r = twodof_run("design " + shell_quote(spec.string()) + " --json");
     ASSERT_EQ(r.status, 0) << c.den << ": " << r.err;
     const json j = json::parse(r.out);
@@ -98,7 +98,7 @@ TEST(NumericFindings, H2HinfPiDesignsForUnboundedRegionsWithinTheBandwidthLimit)
     EXPECT_NE(j["warnings"][0].get<std::string>().find("bandwidth limit"), std::string::npos);
   }
   // The text output says it too; max_bandwidth sets the limit.
-  const fs::path spec = h2hinf_spec("[1.0]", "[1.0, 1.0]", "resolution = 0.25\nmax_bandwidth = 2.0\n");
+  const fs::path spec = h2hinf_spec("[1.0]", "[1.0, 1.0]", "max_bandwidth = 2.0\n");
   const auto t = twodof_run("design " + shell_quote(spec.string()));
   ASSERT_EQ(t.status, 0) << t.err;
   EXPECT_NE(t.out.find("warning: h2hinf-pi: the stabilizing gains reach beyond the bandwidth "

@@ -124,7 +124,6 @@ TEST(H2HinfPi, UnboundedRegionsAreSearchedWithinTheBandwidthLimit) {
     EXPECT_NEAR(box.Ki_max, c.Ki_max, 1e-4 * c.Ki_max);
     H2HinfPiOptions o;
     o.alphas = {0.0, 0.2, 0.5, 1.0};
-    o.resolution = 0.25;
     const H2HinfPiResult r = h2hinf_pi(c.P, c.P, o);
     ASSERT_FALSE(r.warnings.empty());
     EXPECT_NE(r.warnings[0].find("bandwidth limit"), std::string::npos) << r.warnings[0];
@@ -173,6 +172,25 @@ TEST(H2HinfPi, EighthOrderLagRegionIsTheBoundedOne) {
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_NE(r.warnings[0].find("fewer than 10 steps"), std::string::npos) << r.warnings[0];
   EXPECT_TRUE(h2hinf_stable(P, r.chosen.Kwp, r.chosen.Ki));
+}
+
+// The sweep visits the grid coarse to fine (a coarse grid, a descent, a flood fill of the
+// points within max alpha of min E2): a row must not depend on which other alphas are asked
+// for (they change the flood's extent), and the single-alpha runs of the tuner must give the
+// rows of the full table exactly.
+TEST(H2HinfPi, GridRowsDoNotDependOnTheOtherAlphas) {
+  const H2HinfPiResult all = h2hinf_pi(plant(), load_path());
+  for (std::size_t k : {0u, 3u, 10u}) {
+    H2HinfPiOptions o;
+    o.alphas = {all.grid[k].alpha};
+    o.refine = false;
+    const H2HinfPiResult one = h2hinf_pi(plant(), load_path(), o);
+    EXPECT_EQ(one.E2_min_grid, all.E2_min_grid) << k;
+    EXPECT_EQ(one.grid[0].gains.Kup, all.grid[k].gains.Kup) << k;
+    EXPECT_EQ(one.grid[0].gains.Kwp, all.grid[k].gains.Kwp) << k;
+    EXPECT_EQ(one.grid[0].gains.Ki, all.grid[k].gains.Ki) << k;
+    EXPECT_EQ(one.grid[0].Einf, all.grid[k].Einf) << k;
+  }
 }
 
 TEST(H2HinfPi, BadInputsNameTheArgument) {
