@@ -956,37 +956,33 @@ std::vector<double> rst_model_loop(const RstRuntimeParams& r, const SmithPredict
   return y;
 }
 
-template <int N = 0>
-ModelLoopDeviation rst_deviation_n(int deg, const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
-  if constexpr (N > 16) {
-    throw std::invalid_argument("R: degree " + std::to_string(deg) + " exceeds codegen's limit of 16");
-  } else {
-    if (deg != N) return rst_deviation_n<N + 1>(deg, r, P, type);
-    // the horizon: three times the double loop's 1 % settling, 200 to 20000 samples
-    std::vector<double> yd = rst_model_loop<double, N>(r, P, 20000);
-    int settled = 0;
-    for (int k = 0; k < static_cast<int>(yd.size()); ++k)
-      if (!(std::fabs(yd[k] - 1.0) <= 0.01)) settled = k + 1;
-    ModelLoopDeviation d;
-    d.samples = std::min(20000, std::max(200, 3 * settled));
-    yd.resize(static_cast<std::size_t>(d.samples));
-    const std::vector<double> y = type == CType::f32 ? rst_model_loop<float, N>(r, P, d.samples)
-                                : type == CType::q31 ? rst_model_loop<runtime::Q31, N>(r, P, d.samples)
-                                                     : rst_model_loop<double, N>(r, P, d.samples);
-    for (int k = 0; k < d.samples; ++k) d.y = std::fmax(d.y, std::fabs(y[k] - yd[k]));
-    if (!std::isfinite(d.y) || settled == 20000) d.y = HUGE_VAL;  // a loop that does not settle in double
-    return d;
-  }
+// f(std::integral_constant<int, N>{}) for the RST order N = deg: runtime::Rst<T, N> takes its
+// order at compile time, so every use of it here goes through this one dispatch.
+template <int N = 0, class F>
+decltype(auto) with_rst_order(int deg, F&& f) {
+  if (deg > 16) throw std::invalid_argument("R: degree " + std::to_string(deg) + " exceeds codegen's limit of 16");
+  if constexpr (N < 16)
+    if (deg != N) return with_rst_order<N + 1>(deg, std::forward<F>(f));
+  return f(std::integral_constant<int, N>{});
 }
 
-template <class T, int N = 0>
-CFiles rst_files(int n, const RstRuntimeParams& spec, const Api& api, const COrigin& o) {
-  if constexpr (N > 16) {
-    throw std::invalid_argument("R: degree " + std::to_string(n) + " exceeds codegen's limit of 16");
-  } else {
-    if (n == N) return rst_files_n<T, N>(spec, api, o);
-    return rst_files<T, N + 1>(n, spec, api, o);
-  }
+template <int N>
+ModelLoopDeviation rst_deviation_n(const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
+  // the horizon: three times the double loop's 1 % settling, 200 to 20000 samples
+  std::vector<double> yd = rst_model_loop<double, N>(r, P, 20000);
+  int settled = 0;
+  for (int k = 0; k < static_cast<int>(yd.size()); ++k)
+    if (!(std::fabs(yd[k] - 1.0) <= 0.01)) settled = k + 1;
+  ModelLoopDeviation d;
+  d.samples = std::min(20000, std::max(200, 3 * settled));
+  yd.resize(static_cast<std::size_t>(d.samples));
+  // (double against itself: the same causal run, so its first samples are yd)
+  const std::vector<double> y = type == CType::f32 ? rst_model_loop<float, N>(r, P, d.samples)
+                              : type == CType::q31 ? rst_model_loop<runtime::Q31, N>(r, P, d.samples)
+                                                   : yd;
+  for (int k = 0; k < d.samples; ++k) d.y = std::fmax(d.y, std::fabs(y[k] - yd[k]));
+  if (!std::isfinite(d.y) || settled == 20000) d.y = HUGE_VAL;  // a loop that does not settle in double
+  return d;
 }
 
 void check_name(const std::string& name) {
@@ -1017,7 +1013,8 @@ CFiles generate_c(const RstRuntimeParams& p, CType type, const std::string& name
   return for_type(type, name, [&](auto t, const Api& api) {
     if (p.R.empty()) throw std::invalid_argument("R: must not be empty");
     if (p.R[0] == 0.0) throw std::invalid_argument("R: leading coefficient must be non-zero");
-    return rst_files<decltype(t)>(static_cast<int>(p.R.size()) - 1, p, api, origin);
+    return with_rst_order(static_cast<int>(p.R.size()) - 1,
+                          [&](auto n) { return rst_files_n<decltype(t), decltype(n)::value>(p, api, origin); });
   });
 }
 
@@ -1032,7 +1029,8 @@ CFiles generate_c(const SmithRuntimeParams& p, CType type, const std::string& na
 
 ModelLoopDeviation rst_deviation_on_model(const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
   if (r.R.empty()) throw std::invalid_argument("R: must not be empty");
-  return rst_deviation_n(static_cast<int>(r.R.size()) - 1, r, P, type);
+  return with_rst_order(static_cast<int>(r.R.size()) - 1,
+                        [&](auto n) { return rst_deviation_n<decltype(n)::value>(r, P, type); });
 }
 
 RstRuntimeParams rst_runtime_params(const Rst& K) {
