@@ -162,15 +162,18 @@ void check_rst(codegen::CType type, RstForm form) {
 
 TEST(CCodegen, Pid2DoubleIdenticalToRuntime) { check_pid<double>(pid_params(), codegen::CType::f64); }
 TEST(CCodegen, Pid2FloatIdenticalToRuntime) { check_pid<float>(pid_params(), codegen::CType::f32); }
+// Q31: u_full_scale 16 keeps the headroom rule (docs/runtime.md, Q31 rule 4) for y_full_scale 1:
+// (|wr| + |wy|) = bd (c + 1) = 12.6 (tustin), 13.2 (zoh); the physical limits +-0.8 still bind.
 TEST(CCodegen, Pid2Q31BitIdenticalToRuntime) {
   Pid2Params p = pid_params();
-  p.y_full_scale = 1.0; p.u_full_scale = 1.0;
+  p.y_full_scale = 1.0; p.u_full_scale = 16.0;
   check_pid<Q31>(p, codegen::CType::q31);
 }
 TEST(CCodegen, Pid2ClampingZohAndNoAntiWindup) {
   Pid2Params p = pid_params();
   p.method = Discretization::zoh; p.anti_windup = AntiWindup::clamping; p.rate_max = HUGE_VAL;
   check_pid<double>(p, codegen::CType::f64);
+  p.u_full_scale = 16.0;
   check_pid<Q31>(p, codegen::CType::q31);
   p.method = Discretization::backward; p.anti_windup = AntiWindup::none;
   check_pid<float>(p, codegen::CType::f32);

@@ -462,9 +462,9 @@ TEST(CCodegenApi, DoubleAndFloatIgnoreTheFullScales) {
     EXPECT_EQ(a, codegen::generate_c(s, t, "spi", {}).source);
   }
   Pid2Params p = pid_params();
-  p.y_full_scale = 4096.0; p.u_full_scale = 16.0;
+  p.y_full_scale = 0.5; p.u_full_scale = 16.0;  // Q31: within the headroom rule, 12.6 x 0.5 <= 16
   const codegen::CFiles q = codegen::generate_c(p, codegen::CType::q31, "pid", {});
-  EXPECT_NE(q.header.find("y_full_scale = 4096.0 and u_full_scale = 16.0"), std::string::npos) << q.header.substr(0, 900);
+  EXPECT_NE(q.header.find("y_full_scale = 0.5 and u_full_scale = 16.0"), std::string::npos) << q.header.substr(0, 900);
   // the runtime likewise: Pid2<float> with and without the full scales, on physical inputs
   Pid2Params a = pid_params(), b = pid_params();
   b.y_full_scale = 4096.0; b.u_full_scale = 16.0;

@@ -258,11 +258,14 @@ TEST(RuntimePid2, MillionRandomInputsStayFiniteAndLimited) {
 
 TEST(RuntimePid2, RandomInputsFloatAndQ31) {
   Pid2Params p = loop_params();
-  p.y_full_scale = 2.0; p.u_full_scale = 2.0;
+  // Q31: u_full_scale 32 >= the headroom rule's (Kp + Ki Ts/2 + bd) y_full_scale = 12.76 x 2
+  // (docs/runtime.md, Q31 rule 4)
+  p.y_full_scale = 2.0; p.u_full_scale = 32.0;
   Pid2<float> F(p);
   Pid2<Q31> Q(p);
+  ASSERT_TRUE(Q.status().ok()) << Q.status().field;
   std::mt19937 rng(3);
-  const Q31 qmin = Q31::from_double(p.u_min / 2.0), qmax = Q31::from_double(p.u_max / 2.0);
+  const Q31 qmin = Q31::from_double(p.u_min / p.u_full_scale), qmax = Q31::from_double(p.u_max / p.u_full_scale);
   for (int k = 0; k < 200000; ++k) {
     const float r = (rng() & 15) == 0 ? 1e38f : static_cast<float>(static_cast<int>(rng() % 2001) - 1000) / 100.0f;
     const float uf = F.compute(r, -r);
@@ -408,10 +411,12 @@ TEST(RuntimePid2, InitialisedResetStartsAtRest) {
   Pid2<float> F(p);
   F.reset(1.2f, 2.5f, 2.5f);
   EXPECT_NEAR(F.compute(2.5f, 2.5f), 1.2f, 1e-5f);
-  p.y_full_scale = 4.0; p.u_full_scale = 32.0;
+  // u_full_scale 64 >= the headroom rule's (|wr| + |wy|) y_full_scale = 14.63 x 4 (bd (c r - y))
+  p.y_full_scale = 4.0; p.u_full_scale = 64.0;
   Pid2<Q31> Q(p);
-  Q.reset(Q31::from_double(1.2 / 32), Q31::from_double(2.5 / 4), Q31::from_double(2.5 / 4));
-  EXPECT_NEAR(Q.compute(Q31::from_double(2.5 / 4), Q31::from_double(2.5 / 4)).to_double() * 32, 1.2, 1e-7);
+  ASSERT_TRUE(Q.status().ok()) << Q.status().field;
+  Q.reset(Q31::from_double(1.2 / 64), Q31::from_double(2.5 / 4), Q31::from_double(2.5 / 4));
+  EXPECT_NEAR(Q.compute(Q31::from_double(2.5 / 4), Q31::from_double(2.5 / 4)).to_double() * 64, 1.2, 1e-7);
 }
 
 // reset() used to leave manual mode silently; the mode is explicit and survives reset(),
@@ -511,7 +516,7 @@ TEST(RuntimePid2, ConstructsFromHostCoefficients) {
   EXPECT_STREQ(F.status().field, "coeffs");
   EXPECT_TRUE(F.fault());
   Pid2Coeffs<Q31> kq;
-  ASSERT_TRUE(derive<Q31>(loop_params(), kq).ok());
+  ASSERT_TRUE(derive<Q31>(p, kq).ok());  // p's full scales keep the headroom rule
   kq.bi.shift = 40;
   EXPECT_STREQ(Pid2<Q31>(kq).status().field, "coeffs");
 }
@@ -524,17 +529,26 @@ TEST(RuntimePid2, DerivedGainErrorsNameTheFieldTheUserSet) {
   EXPECT_STREQ(Pid2<double>(p).status().field, "Ki");
   p.Tt = 1e-5;  // an explicit Tt below Ts/2 is Tt's fault
   EXPECT_STREQ(Pid2<double>(p).status().field, "Tt");
-  // Q31's range: the gain out of range names the parameter whose term dominates it
-  p = loop_params();
+  // Q31's range: the gain out of range names the parameter whose term dominates it.  The limits
+  // are inside the full scale (loop_params' +-1.5 beyond u_full_scale 1 is refused first, as
+  // "u_max"), and a gain out of range is named before the headroom rule, which such a gain
+  // breaks too: the status names the parameter, not u_full_scale.
+  const auto q31_loop = [] { Pid2Params q = loop_params(); q.u_min = -1.0; q.u_max = 1.0; return q; };
+  p = q31_loop();
   p.Kp = 3e9;
   EXPECT_STREQ(Pid2<Q31>(p).status().field, "Kp");
-  p = loop_params();
+  p = q31_loop();
   p.Kd = 3e7;  // bd = 2 Kd/(2 Tf + Ts) ~ 1.5e9
   EXPECT_STREQ(Pid2<Q31>(p).status().field, "Kd");
-  p = loop_params();
+  p = q31_loop();
   p.anti_windup = AntiWindup::none;
   p.Ki = 3e12;  // Ki Ts = 3e9 (the feedthrough Ki Ts/2 dominates c0 and c1 too)
   EXPECT_STREQ(Pid2<Q31>(p).status().field, "Ki");
+  p = q31_loop();
+  p.u_max = 1.5;
+  EXPECT_STREQ(Pid2<Q31>(p).status().field, "u_max");
+  p = q31_loop();  // in range, but (Kp + Ki Ts/2 + bd) = 12.76 > u_full_scale / y_full_scale = 1
+  EXPECT_STREQ(Pid2<Q31>(p).status().field, "u_full_scale");
 }
 
 // Subnormals: a PD whose filter memory decays after a reference pulse; float used to end at

@@ -19,6 +19,8 @@
 #include <cstring>
 #include <limits>
 
+#include "twodof/runtime/status.hpp"
+
 // Branch hint for the per-sample guards (C++17 has no [[unlikely]]): the fault path is laid
 // out of line, so the normal path of compute() falls through without a taken jump.  NOINLINE
 // keeps a rarely taken general path out of a hot inline function.
@@ -201,6 +203,21 @@ struct scalar_traits<Q31> {
   /// Fixed point has no subnormals.
   static constexpr Q31 flush(Q31 x) { return x; }
 };
+
+/// Q31: a finite output limit beyond the output full scale, |u_max| > u_full_scale, would be
+/// clipped to the full scale silently (issue 15 sec. 3): refused, naming the limit.  An
+/// infinite limit means none (the full scale then bounds the output).  Double and float work in
+/// physical units and have no such constraint.
+template <class T>
+Status limits_within_full_scale(double u_min, double u_max, double u_full_scale) {
+  if constexpr (scalar_traits<T>::is_fixed) {
+    if (std::isfinite(u_max) && std::fabs(u_max) > u_full_scale)
+      return invalid("u_max", "beyond u_full_scale: Q31 would clip the limit to the full scale (raise u_full_scale)");
+    if (std::isfinite(u_min) && std::fabs(u_min) > u_full_scale)
+      return invalid("u_min", "beyond u_full_scale: Q31 would clip the limit to the full scale (raise u_full_scale)");
+  }
+  return Status{};
+}
 
 /// Clamp x into [lo, hi] (lo <= hi), written as max then min so that it compiles to
 /// maxsd/minsd; a NaN x gives lo (the controllers test finiteness before clamping).

@@ -38,6 +38,7 @@
 // the host (Pid2(const Pid2Coeffs<T>&): derive<T>() on the host, or the constants of the
 // generated C): compute(), update(), reset(), the mode, set_limits() and the shadow set then
 // use T only.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -120,6 +121,7 @@ Status derive(const Pid2Params& p, Pid2Coeffs<T>& k) {
   if (std::isnan(p.u_min) || std::isnan(p.u_max) || !(p.u_min < p.u_max))
     return invalid("u_max", "must be greater than u_min");
   if (std::isnan(p.rate_max) || !(p.rate_max > 0.0)) return invalid("rate_max", "must be positive");
+  if (const Status s = limits_within_full_scale<T>(p.u_min, p.u_max, p.u_full_scale); !s.ok()) return s;
   // the full scales are Q31's: double and float work in physical units
   const double ks = tr::is_fixed ? p.y_full_scale / p.u_full_scale : 1.0;
   const double us = tr::is_fixed ? p.u_full_scale : 1.0;
@@ -182,6 +184,21 @@ Status derive(const Pid2Params& p, Pid2Coeffs<T>& k) {
   k.rate_limited = std::isfinite(p.rate_max);
   k.du = k.rate_limited ? tr::from_double(p.rate_max * Ts / us) : T{};
   k.anti_windup = p.anti_windup;
+  if constexpr (tr::is_fixed) {
+    // Q31 (issue 15 sec. 3).  The headroom rule (docs/runtime.md, Q31 rule 4): for r and y
+    // inside y_full_scale every term of v = c0 r - c1 y + x_i + w must stay inside
+    // u_full_scale, the filter memory's rest value w = wy y - wr r included; a term beyond it
+    // saturates and v then has the wrong value, even the wrong sign.
+    const double head = std::max({std::fabs(P * p.b + I0 + bdk * p.c), std::fabs(P + I0 + bdk),
+                                  std::fabs(bdk * p.c) + std::fabs(bdk)});
+    if (head > 1.0)
+      return invalid("u_full_scale", "breaks the headroom rule: a term of the output ((Kp b + Ki Ts/2 + bd c) r, "
+                                     "(Kp + Ki Ts/2 + bd) y or the derivative memory bd (c r - y), bd ~ Kd/Tf) exceeds "
+                                     "it for r, y within y_full_scale (docs/runtime.md)");
+    // a rate limit below one Q31 step per sample would freeze the output
+    if (k.rate_limited && k.du.raw == 0)
+      return invalid("rate_max", "quantizes to zero Q31 steps per sample (rate_max Ts < 2^-31 u_full_scale): the output would freeze");
+  }
   return Status{};
 }
 
@@ -373,6 +390,8 @@ class Pid2 {
   Status status() const { return status_; }
   const Pid2Coeffs<T>& coeffs() const { return c_; }
   T integral_state() const { return xi_; }
+  T filter_state() const { return w_; }           ///< the derivative's memory w
+  T unsaturated_output() const { return v_; }     ///< v of the last compute()
   T last_output() const { return u_; }
 
  private:

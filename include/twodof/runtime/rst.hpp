@@ -208,6 +208,7 @@ Status derive(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
   if (!std::isfinite(p.u_full_scale) || !(p.u_full_scale > 0.0)) return invalid("u_full_scale", "must be positive");
   if (std::isnan(p.u_min) || std::isnan(p.u_max) || !(p.u_min < p.u_max))
     return invalid("u_max", "must be greater than u_min");
+  if (const Status s = limits_within_full_scale<Tp>(p.u_min, p.u_max, p.u_full_scale); !s.ok()) return s;
   // the full scales are Q31's: double and float work in physical units
   const double r0 = p.R[0], ks = tr::is_fixed ? p.y_full_scale / p.u_full_scale : 1.0;
   const double us = tr::is_fixed ? p.u_full_scale : 1.0;

@@ -78,6 +78,7 @@ Status derive(const SwitchingPiParams& p, SwitchingPiCoeffs<T>& k) {
   if (!fin(p.u_full_scale) || !(p.u_full_scale > 0.0)) return invalid("u_full_scale", "must be positive");
   if (std::isnan(p.u_min) || std::isnan(p.u_max) || !(p.u_min < p.u_max))
     return invalid("u_max", "must be greater than u_min");
+  if (const Status s = limits_within_full_scale<T>(p.u_min, p.u_max, p.u_full_scale); !s.ok()) return s;
   if (p.method == Discretization::matched)
     return invalid("method", "matched is not offered for a PI (zoh, tustin, forward or backward)");
   double ar = 0.0;
