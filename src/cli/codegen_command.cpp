@@ -23,8 +23,10 @@
 #include "commands.hpp"
 #include "design_runner.hpp"
 #include "plant_spec.hpp"
+#include "simulate_command.hpp"
 #include "spec_fields.hpp"
 #include "twodof/codegen/c_codegen.hpp"
+#include "twodof/codegen/q31_scaling.hpp"
 #include "twodof/control/switching_pi.hpp"
 #include "twodof/control/verdict.hpp"
 #include "twodof/lti/discretize.hpp"
@@ -208,6 +210,28 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
   return g;
 }
 
+/// Q31 full scales of a designed Pid2 (issue 15 sec. 3): the loop of [simulation] (its reference
+/// and disturbances) run in double, every signal and internal state's peak
+/// (codegen/q31_scaling.hpp).  Full scales that [codegen] does not give are computed; given
+/// ones that cannot hold a peak are refused (one line, naming the field), those without the
+/// margin draw a warning.  The origin's notes say what was computed.
+void scale_q31(runtime::Pid2Params& p, const DesignedSpec& d, const toml::table& ct, codegen::COrigin& origin,
+               std::vector<std::string>& warnings) {
+  const SimulationSpec ss = load_simulation(optional_table(d.spec, "simulation", ""), d.design);
+  const sim::TimeSeries ts =
+      as_spec_error("simulation", [&] { return sim::simulate(simulation_plant(d.plant), *d.design.controller, ss.scenario); });
+  const bool gy = ct.contains("y_full_scale"), gu = ct.contains("u_full_scale");
+  const double y_given = gy ? positive_number(ct, "y_full_scale", "codegen") : 0.0;
+  const codegen::Q31Scaling need =
+      as_spec_error("design", [&] { return codegen::q31_scaling(p, ts.r, ts.y, ts.u, y_given); });
+  p.y_full_scale = gy ? y_given : need.y_full_scale;
+  p.u_full_scale = gu ? positive_number(ct, "u_full_scale", "codegen") : need.u_full_scale;
+  const codegen::Q31ScaleCheck c = codegen::check_full_scales(need, p.y_full_scale, p.u_full_scale);
+  if (c.refused) throw SpecError(field_name("codegen", c.field), c.problem);
+  if (!c.field.empty()) warnings.push_back(field_name("codegen", c.field) + ": " + c.problem);
+  origin.notes += (origin.notes.empty() ? "" : "; ") + codegen::scaling_note(need, gy, gu);
+}
+
 Generated from_design(const toml::table& spec, codegen::CType type, bool allow_unstable) {
   DesignedSpec d = run_design(spec);
   if (!d.design.controller)
@@ -238,6 +262,7 @@ Generated from_design(const toml::table& spec, codegen::CType type, bool allow_u
     if (!(s.Ts > 0.0)) throw SpecError("simulation.Ts", "missing (needed to sample the continuous design)");
     runtime::Pid2Params p = pid2_params(*pid, s);
     p.y_full_scale = ys; p.u_full_scale = us;
+    if (type == codegen::CType::q31) scale_q31(p, d, ct, origin, g.warnings);
     g.files = as_spec_error("design", [&] { return codegen::generate_c(p, type, g.name, origin); });
   } else if (const auto* sw = std::get_if<SwitchingPi>(&C)) {
     runtime::SwitchingPiParams p = runtime_params(*sw, s.u_min, s.u_max, s.method);

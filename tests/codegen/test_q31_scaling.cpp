@@ -1,0 +1,104 @@
+// tests/codegen/test_q31_scaling.cpp -- the Q31 full scales codegen computes (issue 15 sec. 3,
+// codegen/q31_scaling.hpp): the linear-motor loop of examples/000_linear_motor_wc78.toml (an
+// unfiltered 1 m step, no limits), simulated in double; with the computed full scales the Q31
+// controller replayed on that loop follows the double one, where the issue's u_full_scale =
+// 8192 saturated its derivative memory.  (The issue's "output peaks near 2400" is not this
+// loop's: its first output is the setpoint kick (Kp b + bd c) r = 1.4e5 A of the 1 m step.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "twodof/codegen/q31_scaling.hpp"
+#include "twodof/control/any_controller.hpp"
+#include "twodof/design/linear_motor.hpp"
+#include "twodof/sim/simulate.hpp"
+
+using namespace twodof;
+
+namespace {
+
+struct Loop {
+  runtime::Pid2Params p;
+  sim::TimeSeries ts;
+};
+
+// examples/000_linear_motor_wc78.toml: M = 16.7 kg, k = 33 N/A, wc = 78 rad/s, N = 20,
+// Ts = 2e-4 s, tustin, a 1 m step, no limits
+Loop motor_loop() {
+  const LinearMotorDesign d = linear_motor_design(78.0, 16.7, 33.0, 20.0);
+  Loop L;
+  L.p.Kp = d.pid.Kp; L.p.Ki = d.pid.Ki; L.p.Kd = d.pid.Kd; L.p.Tf = d.pid.Tf; L.p.b = d.pid.b; L.p.c = d.pid.c;
+  L.p.Ts = 2e-4;
+  sim::Scenario s;
+  s.Ts = 2e-4;
+  s.horizon = 0.103;
+  s.reference = sim::Step{};
+  L.ts = sim::simulate(sim::LinearMotor{}, AnyController{d.pid}, s);
+  return L;
+}
+
+// Pid2<T> on the recorded loop (r, y, applied u); the outputs in physical units.
+template <class T>
+std::vector<double> replay(const runtime::Pid2Params& p, const sim::TimeSeries& ts) {
+  using tr = runtime::scalar_traits<T>;
+  const double ys = tr::is_fixed ? p.y_full_scale : 1.0, us = tr::is_fixed ? p.u_full_scale : 1.0;
+  runtime::Pid2<T> C(p);
+  EXPECT_TRUE(C.status().ok());
+  std::vector<double> u;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    u.push_back(tr::to_double(C.compute(tr::from_double(ts.r[i] / ys), tr::from_double(ts.y[i] / ys))) * us);
+    C.update(tr::from_double(ts.u[i] / us));
+  }
+  return u;
+}
+
+}  // namespace
+
+TEST(Q31Scaling, TheLinearMotorsFullScalesHoldEveryState) {
+  const Loop L = motor_loop();
+  const codegen::Q31Scaling s = codegen::q31_scaling(L.p, L.ts.r, L.ts.y, L.ts.u);
+  // y: the 1 m step and its overshoot, with the margin, to a power of two
+  EXPECT_GE(s.y_peak, 1.0);
+  EXPECT_EQ(s.y_full_scale, 2.0);
+  // u: a power of two holding the peak with the margin and the headroom rule
+  EXPECT_GE(s.u_full_scale, codegen::kQ31Margin * s.u_peak);
+  EXPECT_GE(s.u_full_scale, s.headroom * s.y_full_scale);
+  EXPECT_EQ(std::exp2(std::round(std::log2(s.u_full_scale))), s.u_full_scale);
+  // the peak of u over the loop: the full scale holds it, and the largest term inside v too
+  double u_max = 0.0;
+  for (double u : L.ts.u) u_max = std::max(u_max, std::fabs(u));
+  EXPECT_GE(s.u_peak, u_max);
+  // derive accepts them, and the Q31 controller follows the double one on the loop
+  runtime::Pid2Params q = L.p;
+  q.y_full_scale = s.y_full_scale;
+  q.u_full_scale = s.u_full_scale;
+  runtime::Pid2Coeffs<runtime::Q31> k;
+  ASSERT_TRUE(runtime::derive<runtime::Q31>(q, k).ok());
+  const std::vector<double> ud = replay<double>(L.p, L.ts), uq = replay<runtime::Q31>(q, L.ts);
+  double worst = 0.0;
+  int opposite = 0;
+  for (std::size_t i = 0; i < ud.size(); ++i) {
+    worst = std::max(worst, std::fabs(uq[i] - ud[i]));
+    if (std::fabs(ud[i]) > 1.0 && uq[i] * ud[i] < 0.0) ++opposite;
+  }
+  EXPECT_LT(worst, 1e-4 * u_max) << "largest |u_q31 - u_double| [A]";
+  EXPECT_EQ(opposite, 0);
+}
+
+TEST(Q31Scaling, GivenFullScalesThatCannotHoldAreRefused) {
+  const Loop L = motor_loop();
+  const codegen::Q31Scaling s = codegen::q31_scaling(L.p, L.ts.r, L.ts.y, L.ts.u);
+  // the issue's u_full_scale = 8192 holds u but not the derivative memory
+  const codegen::Q31ScaleCheck c = codegen::check_full_scales(s, 2.0, 8192.0);
+  EXPECT_TRUE(c.refused);
+  EXPECT_EQ(c.field, "u_full_scale");
+  // y_full_scale below the step
+  EXPECT_EQ(codegen::check_full_scales(s, 0.5, s.u_full_scale).field, "y_full_scale");
+  // holding the peaks without the margin: a warning
+  const codegen::Q31ScaleCheck w = codegen::check_full_scales(s, 1.1 * s.y_peak, s.u_full_scale);
+  EXPECT_FALSE(w.refused);
+  EXPECT_EQ(w.field, "y_full_scale");
+  // the computed ones hold
+  EXPECT_TRUE(codegen::check_full_scales(s, s.y_full_scale, s.u_full_scale).field.empty());
+}
