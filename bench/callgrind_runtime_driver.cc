@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   // Pid2 with filter, back-calculation and output limits (no rate limit), tustin.
   Pid2Params p;
   p.Kp = 2.0; p.Ki = 4.0; p.Kd = 0.2; p.Tf = 0.02; p.b = 0.8; p.c = 0.1; p.Ts = 0.001;
-  p.u_min = -0.9; p.u_max = 0.9; p.y_full_scale = 1.0; p.u_full_scale = 1.0;
+  p.u_min = -0.9; p.u_max = 0.9; p.y_full_scale = 1.0; p.u_full_scale = 16.0;  // Q31 headroom rule: (Kp + Ki Ts/2 + bd) = 11.8
   Pid2<double> pd(p); Pid2<float> pf(p); Pid2<Q31> pq(p);
   // The same with a rate limit (binding on the reference steps): update()'s rate-limit path.
   Pid2Params pr = p;

@@ -6,6 +6,7 @@
 using namespace twodof::runtime;
 template <class T> int run() {
   Pid2Params p; p.Kp = 1; p.Ki = 2; p.Kd = 0.1; p.Tf = 0.01; p.Ts = 0.001; p.u_min=-1; p.u_max=1;
+  p.u_full_scale = 32;  // Q31 headroom rule: (|wr| + |wy|) y_full_scale = bd (c + 1) = 19 (c = 1)
   Pid2<T> a(p); a.update(a.compute(T{}, T{}));
   // the target's API (issue 14): from host-computed coefficients, initialised reset, limits, mode
   Pid2<T> h(a.coeffs()); h.reset(T{}, T{}, T{}); h.set_manual(T{}); h.set_auto();
