@@ -19,20 +19,25 @@ void BM_Sweep(benchmark::State& st) {
   H2HinfPiOptions opt;
   opt.k1 = static_cast<double>(st.range(0));
   opt.refine = st.range(1) != 0;
+  opt.keep_grid = false;  // a one-shot design (`twodof design`) computes every point
   const TransferFunction P = plant(), P0 = load_path();
   for (auto _ : st) benchmark::DoNotOptimize(h2hinf_pi(P, P0, opt));
 }
 // k1 = 1 (Table 1) and 10 (Table 2), grid only and grid + refinement.
 BENCHMARK(BM_Sweep)->Args({1, 0})->Args({1, 1})->Args({10, 1})->Unit(benchmark::kMillisecond);
 
-// One tuner move: Table 1's plant, k1 = k2 = 1, alphas = [alpha / 10] with the refinement.
+// One tuner move: Table 1's plant, k1 = k2 = 1, alphas = [alpha / 10] with the refinement;
+// second argument 1: as the tuner runs it, after the full table was designed (the grid's E2
+// quadratics kept, H2HinfPiOptions::keep_grid), 0: every point computed afresh.
 void BM_TunerMove(benchmark::State& st) {
   H2HinfPiOptions opt;
   opt.alphas = {0.1 * static_cast<double>(st.range(0))};
+  opt.keep_grid = st.range(1) != 0;
   const TransferFunction P = plant(), P0 = load_path();
+  if (opt.keep_grid) h2hinf_pi(P, P0);  // the page's opening design (alphas 0 .. 1)
   for (auto _ : st) benchmark::DoNotOptimize(h2hinf_pi(P, P0, opt));
 }
-BENCHMARK(BM_TunerMove)->Arg(0)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TunerMove)->ArgsProduct({{0, 3, 10}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // Issue 10's plants (default options, 11 alphas): 1/(s + 1), 1/(s (0.5 s + 1)) (unbounded
 // regions, the bandwidth limit) and 1/(s + 1)^8 (a small bounded region).
@@ -40,7 +45,9 @@ void BM_Issue10Plant(benchmark::State& st) {
   const TransferFunction plants[] = {tf({1.0}, {1.0, 1.0}), tf({1.0}, {0.5, 1.0, 0.0}),
                                      tf({1.0}, {1.0, 8.0, 28.0, 56.0, 70.0, 56.0, 28.0, 8.0, 1.0})};
   const TransferFunction& P = plants[st.range(0)];
-  for (auto _ : st) benchmark::DoNotOptimize(h2hinf_pi(P, P));
+  H2HinfPiOptions opt;
+  opt.keep_grid = false;
+  for (auto _ : st) benchmark::DoNotOptimize(h2hinf_pi(P, P, opt));
 }
 BENCHMARK(BM_Issue10Plant)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 

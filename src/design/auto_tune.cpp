@@ -8,14 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <list>
-#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "auto_loop.hpp"
 #include "auto_setpoint.hpp"
+#include "kept_values.hpp"
 #include "nlopt_search.hpp"
 #include "twodof/analysis/margins.hpp"
 #include "twodof/control/runtime_pid2.hpp"
@@ -450,36 +449,26 @@ AutoResult auto_design(const TransferFunction& plant, const AutoSpec& spec, Extr
 /// of the spec but Ms, Ms_given and pm_deg, which each row sets itself; without the weights
 /// (overshoot, b, c), those of the rows' feedback stages.
 std::string tradeoff_key(const TransferFunction& plant, const AutoSpec& spec, bool with_weights) {
-  std::string k;
-  char buf[40];
-  const auto num = [&](double v) {
-    std::snprintf(buf, sizeof buf, "%a,", v);
-    k += buf;
-  };
+  design_detail::ExactKey k;
   const auto opt = [&](const std::optional<double>& v) {
-    if (v) num(*v);
-    else k += "-,";
+    if (v) k.num(*v);
+    else k.text("-");
   };
-  for (double c : plant.num().coeffs()) num(c);
-  k += '/';
-  for (double c : plant.den().coeffs()) num(c);
-  k += '/';
-  num(plant.Ts());
-  num(plant.delay());
-  k += std::to_string(static_cast<int>(spec.controller)) + ',' + std::to_string(static_cast<int>(spec.focus)) +
-       ',' + std::to_string(static_cast<int>(spec.discretization)) + ',';
+  k.tf(plant);
+  k.text(std::to_string(static_cast<int>(spec.controller)) + ',' + std::to_string(static_cast<int>(spec.focus)) +
+         ',' + std::to_string(static_cast<int>(spec.discretization)));
   opt(spec.Mt);
   opt(spec.wc);
-  num(spec.N);
+  k.num(spec.N);
   opt(spec.Tf);
   opt(spec.noise_gain);
-  num(spec.Ts);
+  k.num(spec.Ts);
   if (with_weights) {
-    num(spec.overshoot);
+    k.num(spec.overshoot);
     opt(spec.b);
     opt(spec.c);
   }
-  return k;
+  return k.str();
 }
 
 }  // namespace
@@ -727,35 +716,6 @@ AutoTradeoff tradeoff_rows(const RowStages& stages, const AutoSpec& spec) {
   return out;
 }
 
-/// The last few values computed, by key, under a mutex (a pure function's results: a kept
-/// value is exactly what computing it again would give).
-template <class V>
-class KeptValues {
- public:
-  explicit KeptValues(std::size_t n) : n_(n) {}
-  template <class F>
-  V get(const std::string& key, F&& compute) {
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      for (auto it = kept_.begin(); it != kept_.end(); ++it)
-        if (it->first == key) {
-          kept_.splice(kept_.begin(), kept_, it);
-          return it->second;
-        }
-    }
-    V v = compute();
-    const std::lock_guard<std::mutex> lock(mutex_);
-    kept_.emplace_front(key, v);
-    if (kept_.size() > n_) kept_.pop_back();
-    return v;
-  }
-
- private:
-  std::size_t n_;
-  std::mutex mutex_;
-  std::list<std::pair<std::string, V>> kept_;  // most recent first
-};
-
 }  // namespace
 
 AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
@@ -767,8 +727,8 @@ AutoTradeoff compute_auto_tradeoff(const TransferFunction& plant, const AutoSpec
 // (tradeoff_key), and the last 4 sets of the rows' feedback stages by theirs, which leave out
 // the weights (a move of b, c or overshoot then only rechooses the rows' weights).
 AutoTradeoff auto_tradeoff(const TransferFunction& plant, const AutoSpec& spec) {
-  static KeptValues<AutoTradeoff> kept_rows(8);
-  static KeptValues<RowStages> kept_stages(4);
+  static design_detail::KeptValues<AutoTradeoff> kept_rows(8);
+  static design_detail::KeptValues<RowStages> kept_stages(4);
   return kept_rows.get(tradeoff_key(plant, spec, true), [&] {
     return tradeoff_rows(kept_stages.get(tradeoff_key(plant, spec, false), [&] { return tradeoff_stages(plant, spec); }),
                          spec);

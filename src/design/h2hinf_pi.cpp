@@ -7,12 +7,15 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 
 #include "twodof/analysis/norms.hpp"
 #include "twodof/design/spectral_factor.hpp"
+#include "kept_values.hpp"
 
 namespace twodof {
 namespace {
@@ -311,6 +314,59 @@ class E2Kernel {
   double ed_val_ = 0.0;
   IseSolver ise_;
 };
+
+/// Pass 1's evaluations on one problem's grid (see h2hinf_pi): per grid slot, the E2
+/// quadratic in Kup and its minimum over the Kup grid.  They depend on P, P0, k1, the
+/// resolution and the bandwidth limit, not on the alphas or k2, so a tuner's alpha and k2
+/// moves reuse them (kept_grid).
+struct GridEvaluations;
+/// A stable grid point of pass 1: its E2 quadratic and the minimum over the Kup grid.
+struct GridPoint {
+  double Kwp, Ki;
+  Quad q;
+  double e2min;
+};
+/// A candidate of pass 2: Einf's lower bound, E2 and the gains.
+struct GridCandidate {
+  double lb, e2;
+  ChoParkGains g;
+};
+/// The working arrays of one design, reused by the next design of the same problem: their
+/// memory is allocated once.  (On the 2-core VM of docs/benchmarks.md a page of fresh memory
+/// costs about 20 us to fault in, and a flood over the paper's 31 000 points touched 1400.)
+struct GridScratch {
+  std::vector<GridPoint> pts;
+  std::vector<int> slot;
+  std::vector<char> expanded;
+  std::vector<std::pair<long, long>> coarse, todo;
+  std::vector<double> cand_lb, cand_e2, cand_K;
+  std::vector<GridCandidate> cands;
+};
+struct GridEvaluations {
+  std::mutex mutex;         ///< held by the design that reads and fills it
+  std::vector<int> index;   ///< per slot: -1 not evaluated, -2 excluded (unstable, beyond the
+                            ///< limit or E2 not finite), else the index into values
+  std::vector<std::pair<Quad, double>> values;  ///< the quadratic and its grid minimum
+  GridScratch scratch;      ///< (not kept values: the design's working arrays)
+};
+/// Grids larger than this (points) are not kept (a 2e6-point index is 8 MB).
+constexpr double kMaxKeptGrid = 2e6;
+
+/// The region boxes of the last designs, by (P, max_bandwidth).
+PiRegionBox kept_region_box(const TransferFunction& P, double max_bandwidth) {
+  static design_detail::KeptValues<PiRegionBox> kept(4);
+  return kept.get(design_detail::ExactKey().tf(P).num(max_bandwidth).str(),
+                  [&] { return h2hinf_region_box(P, max_bandwidth); });
+}
+
+/// The grid evaluations of the last designs, by everything they depend on.
+std::shared_ptr<GridEvaluations> kept_grid(const TransferFunction& P, const TransferFunction& P0,
+                                           const H2HinfPiOptions& opt) {
+  static design_detail::KeptValues<std::shared_ptr<GridEvaluations>> kept(2);
+  const std::string key =
+      design_detail::ExactKey().tf(P).tf(P0).num(opt.k1).num(opt.resolution).num(opt.max_bandwidth).str();
+  return kept.get(key, [] { return std::make_shared<GridEvaluations>(); });
+}
 
 /// The spectral factor G = d1/dc of eq 32-34 for the problem's data.
 TransferFunction spectral_factor_tf(const Problem& pr, const ChoParkGains& g) {
@@ -629,7 +685,7 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
     throw std::invalid_argument("resolution: must be positive, got " + num_str(opt.resolution));
   }
   H2HinfPiResult res;
-  res.region = h2hinf_region_box(P, opt.max_bandwidth);
+  res.region = opt.keep_grid ? kept_region_box(P, opt.max_bandwidth) : h2hinf_region_box(P, opt.max_bandwidth);
   const PiRegionBox& box = res.region;
   // The searched gains: stabilizing (E2Kernel::at) and within the bandwidth limit.
   auto searched = [&](double Kwp, double Ki) { return Ki > 0.0 && box.within_limit(Kwp, Ki); };
@@ -672,42 +728,64 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
   // finds every such point connected to a coarse one (the sublevel sets of E2 are one valley
   // around its minimum: the exhaustive scan of the paper's 64000-point box gave the same rows
   // in Tables 1 and 2), at a fraction of the box's points.
-  struct Point {
-    double Kwp, Ki;
-    Quad q;
-    double e2min;  ///< min over the Kup grid
-  };
-  std::vector<Point> pts;
-  pts.reserve(static_cast<std::size_t>(std::max(0.0, npts)));  // (only the used part is touched)
+  // The evaluations of the points: kept from earlier designs of the same problem (a tuner's
+  // alpha moves), or this design's own.  Either way the same numbers, visited in the same
+  // order: only the computing of a point already computed is skipped.
+  const std::size_t nslots = static_cast<std::size_t>(std::max(0.0, npts));
+  const bool keeping = opt.keep_grid && npts <= kMaxKeptGrid;
+  const std::shared_ptr<GridEvaluations> grid = keeping ? kept_grid(P, P0, opt) : std::make_shared<GridEvaluations>();
+  const std::lock_guard<std::mutex> grid_lock(grid->mutex);
+  if (keeping && grid->index.size() != nslots) grid->index.assign(nslots, -1);
+  GridScratch& work = grid->scratch;
+  std::vector<GridPoint>& pts = work.pts;
+  pts.clear();
+  pts.reserve(nslots);  // (only the used part is touched)
   E2Kernel e2k(pr);
   const long width = i_hi - i_lo + 1;
   // slot[(i - i_lo) + width (j - 1)]: -1 not visited, -2 unstable or beyond the limit, else
   // the index into pts.
-  std::vector<int> slot(static_cast<std::size_t>(std::max(0.0, npts)), -1);
+  std::vector<int>& slot = work.slot;
+  slot.assign(nslots, -1);
   auto visit = [&](long i, long j) -> int {
     if (i < i_lo || i > i_hi || j < 1 || j > j_hi) return -2;
-    int& sl = slot[static_cast<std::size_t>((i - i_lo) + width * (j - 1))];
+    const std::size_t at = static_cast<std::size_t>((i - i_lo) + width * (j - 1));
+    int& sl = slot[at];
     if (sl != -1) return sl;
     sl = -2;
     const double Kwp = static_cast<double>(i) * h, Ki = static_cast<double>(j) * h;
-    if (!searched(Kwp, Ki)) return sl;
-    const Quad q = e2k.at(Kwp, Ki);
-    if (!std::isfinite(q.c0)) return sl;
-    const double e2 = e2k.value_here(q, std::round(q.vertex() / h) * h);
-    if (!std::isfinite(e2)) return sl;
-    pts.push_back({Kwp, Ki, q, e2});
+    int* ev = keeping ? &grid->index[at] : nullptr;  // null: nothing kept
+    std::pair<Quad, double> value;
+    if (!ev || *ev == -1) {
+      ++res.evaluated_grid_points;
+      if (ev) *ev = -2;
+      if (!searched(Kwp, Ki)) return sl;
+      value.first = e2k.at(Kwp, Ki);
+      if (!std::isfinite(value.first.c0)) return sl;
+      value.second = e2k.value_here(value.first, std::round(value.first.vertex() / h) * h);
+      if (!std::isfinite(value.second)) return sl;
+      if (ev) {
+        grid->values.push_back(value);
+        *ev = static_cast<int>(grid->values.size()) - 1;
+      }
+    } else if (*ev < 0) {
+      return sl;
+    } else {
+      value = grid->values[static_cast<std::size_t>(*ev)];
+    }
+    pts.push_back({Kwp, Ki, value.first, value.second});
     sl = static_cast<int>(pts.size()) - 1;
     return sl;
   };
   static constexpr long kNeighbours[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
                                              {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
   const long c = std::max(1L, static_cast<long>(std::ceil(std::sqrt(std::max(0.0, npts) / 1000.0))));
-  std::vector<std::pair<long, long>> coarse;
+  std::vector<std::pair<long, long>>& coarse = work.coarse;
+  coarse.clear();
   for (long i = i_lo; i <= i_hi; i += c)
     for (long j = 1; j <= j_hi; j += c)
       if (visit(i, j) >= 0) coarse.push_back({i, j});
   report(0.1);
-  auto grid_of = [&](const Point& p) {
+  auto grid_of = [&](const GridPoint& p) {
     return std::pair<long, long>{std::lround(p.Kwp / h), std::lround(p.Ki / h)};
   };
   std::size_t best_idx = 0;
@@ -732,11 +810,13 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
     auto within = [&](double e2) {
       return e2 <= best_e2 + alpha_max + 1e-12 * std::max(1.0, best_e2);
     };
-    std::vector<std::pair<long, long>> todo;
+    std::vector<std::pair<long, long>>& todo = work.todo;
+    todo.clear();
     for (const auto& ij : coarse)
       if (within(pts[static_cast<std::size_t>(visit(ij.first, ij.second))].e2min)) todo.push_back(ij);
     todo.push_back(grid_of(pts[best_idx]));
-    std::vector<char> expanded(slot.size(), 0);
+    std::vector<char>& expanded = work.expanded;
+    expanded.assign(slot.size(), 0);
     while (!todo.empty()) {
       const auto [i0, j0] = todo.back();
       todo.pop_back();
@@ -746,7 +826,7 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
       for (const auto& d : kNeighbours) {
         const int k = visit(i0 + d[0], j0 + d[1]);
         if (k < 0) continue;
-        const Point& p = pts[static_cast<std::size_t>(k)];
+        const GridPoint& p = pts[static_cast<std::size_t>(k)];
         if (p.e2min < best_e2) best_e2 = p.e2min, best_idx = static_cast<std::size_t>(k);
         if (within(p.e2min)) todo.push_back({i0 + d[0], j0 + d[1]});
       }
@@ -775,18 +855,17 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
   // Einf's lower bound there; Einf exactly only where that bound can beat the best so far,
   // in increasing order of it.  The candidate of the lowest bound gives the first best: only
   // the candidates whose bound is below its Einf are kept and sorted.
-  struct Cand {
-    double lb, e2;
-    ChoParkGains g;
-  };
-  std::vector<double> cand_lb(pts.size()), cand_e2(pts.size()), cand_K(pts.size());
-  std::vector<Cand> cands;
+  std::vector<double>&cand_lb = work.cand_lb, &cand_e2 = work.cand_e2, &cand_K = work.cand_K;
+  cand_lb.assign(pts.size(), 0.0);
+  cand_e2.assign(pts.size(), 0.0);
+  cand_K.assign(pts.size(), 0.0);
+  std::vector<GridCandidate>& cands = work.cands;
   for (std::size_t ia = 0; ia < opt.alphas.size(); ++ia) {
     const double alpha = opt.alphas[ia];
     const double bound = best_e2 + alpha + 1e-12 * std::max(1.0, best_e2);
     std::size_t first = pts.size();
     for (std::size_t k = 0; k < pts.size(); ++k) {
-      const Point& p = pts[k];
+      const GridPoint& p = pts[k];
       cand_lb[k] = kInf;
       if (p.e2min > bound) continue;
       const auto [lo, hi] = admissible(p.q, bound);
@@ -817,12 +896,12 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
         if (cand_lb[k] <= keep) cands.push_back({cand_lb[k], cand_e2[k], {cand_K[k], pts[k].Kwp, pts[k].Ki}});
     }
     std::sort(cands.begin(), cands.end(),
-              [](const Cand& a, const Cand& b) { return a.lb < b.lb; });
+              [](const GridCandidate& a, const GridCandidate& b) { return a.lb < b.lb; });
     TradeoffRow row;
     row.alpha = alpha;
     row.Einf = kInf;
     row.E2 = kInf;
-    for (const Cand& c : cands) {
+    for (const GridCandidate& c : cands) {
       const double tol = 1e-9 * std::max(1.0, row.Einf);
       if (c.lb > row.Einf + tol) break;
       if (c.lb >= row.Einf - tol && c.e2 >= row.E2) continue;
@@ -857,7 +936,7 @@ H2HinfPiResult h2hinf_pi(const TransferFunction& P, const TransferFunction& P0,
       if (!std::isfinite(q.c0)) return {};
       return {ek.value(q.vertex()), 0.0};
     };
-    const Point& p0 = pts[best_idx];
+    const GridPoint& p0 = pts[best_idx];
     const auto xm = onto_limit(pattern_search(e2_at, {p0.Kwp, p0.Ki}, h, 1e-7, &exhausted));
     const Quad qm = ek.at(xm[0], xm[1]);
     res.E2_min_exact = ek.value(qm.vertex());

@@ -193,6 +193,100 @@ TEST(H2HinfPi, GridRowsDoNotDependOnTheOtherAlphas) {
   }
 }
 
+void expect_same_design(const H2HinfPiResult& a, const H2HinfPiResult& b, const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(a.region.Kwp_min, b.region.Kwp_min);
+  EXPECT_EQ(a.region.Kwp_max, b.region.Kwp_max);
+  EXPECT_EQ(a.region.Ki_max, b.region.Ki_max);
+  EXPECT_EQ(a.region.w_max, b.region.w_max);
+  EXPECT_EQ(a.region.limited, b.region.limited);
+  EXPECT_EQ(a.E2_min_grid, b.E2_min_grid);
+  EXPECT_EQ(a.E2_min_exact, b.E2_min_exact);
+  ASSERT_EQ(a.grid.size(), b.grid.size());
+  ASSERT_EQ(a.exact.size(), b.exact.size());
+  const auto same_rows = [](const std::vector<TradeoffRow>& x, const std::vector<TradeoffRow>& y) {
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      EXPECT_EQ(x[k].alpha, y[k].alpha) << k;
+      EXPECT_EQ(x[k].gains.Kup, y[k].gains.Kup) << k;
+      EXPECT_EQ(x[k].gains.Kwp, y[k].gains.Kwp) << k;
+      EXPECT_EQ(x[k].gains.Ki, y[k].gains.Ki) << k;
+      EXPECT_EQ(x[k].E2, y[k].E2) << k;
+      EXPECT_EQ(x[k].Einf, y[k].Einf) << k;
+    }
+  };
+  same_rows(a.grid, b.grid);
+  same_rows(a.exact, b.exact);
+  EXPECT_EQ(a.knee, b.knee);
+  EXPECT_EQ(a.controller.Kp, b.controller.Kp);
+  EXPECT_EQ(a.controller.Ki, b.controller.Ki);
+  EXPECT_EQ(a.controller.b, b.controller.b);
+  EXPECT_EQ(a.warnings, b.warnings);
+}
+
+// A tuner redesigns the same problem with other alphas (or k2): the grid's E2 quadratics
+// (pass 1) are kept by P, P0, k1, resolution and max_bandwidth (keep_grid).  The kept result
+// must equal the fresh one exactly, a point must not be computed twice, and any change of
+// the inputs they depend on must compute them again.  (A plant no other test designs, so
+// that what is kept is only this test's.)
+TEST(H2HinfPi, KeptGridGivesTheFreshDesign) {
+  const TransferFunction P = tf({2.0}, {1.0, 6.0, 11.0, 6.0}), P0 = tf({1.0, 2.0}, {1.0, 6.0, 11.0, 6.0});
+  const auto design = [&](H2HinfPiOptions o, bool keep) {
+    o.keep_grid = keep;
+    return h2hinf_pi(P, P0, o);
+  };
+  H2HinfPiOptions o;
+  o.alphas = {0.2};
+  const H2HinfPiResult fresh02 = design(o, false);
+  const H2HinfPiResult first = design(o, true);
+  expect_same_design(first, fresh02, "alpha 0.2, first");
+  EXPECT_GT(fresh02.evaluated_grid_points, 100u);
+  EXPECT_EQ(first.evaluated_grid_points, fresh02.evaluated_grid_points);  // nothing kept yet
+  const H2HinfPiResult again = design(o, true);
+  expect_same_design(again, fresh02, "alpha 0.2, again");
+  EXPECT_EQ(again.evaluated_grid_points, 0u);
+  o.alphas = {0.1};  // a smaller flood: every point it visits is kept
+  const H2HinfPiResult smaller = design(o, true);
+  expect_same_design(smaller, design(o, false), "alpha 0.1");
+  EXPECT_EQ(smaller.evaluated_grid_points, 0u);
+  o.alphas = {0.8};  // a larger one: only the points beyond the kept ones are computed
+  const H2HinfPiResult fresh08 = design(o, false), larger = design(o, true);
+  expect_same_design(larger, fresh08, "alpha 0.8");
+  EXPECT_GT(larger.evaluated_grid_points, 0u);
+  EXPECT_LT(larger.evaluated_grid_points, fresh08.evaluated_grid_points);
+  o.k2 = 3.0;  // Einf's weight: E2 does not depend on it
+  const H2HinfPiResult k2 = design(o, true);
+  expect_same_design(k2, design(o, false), "k2 3");
+  EXPECT_EQ(k2.evaluated_grid_points, 0u);
+  EXPECT_NE(k2.grid[0].Einf, larger.grid[0].Einf);
+  o.k2 = 1.0;
+  o.k1 = 2.0;  // E2's weight: everything again
+  const H2HinfPiResult fresh_k1 = design(o, false), k1 = design(o, true);
+  expect_same_design(k1, fresh_k1, "k1 2");
+  EXPECT_EQ(k1.evaluated_grid_points, fresh_k1.evaluated_grid_points);
+  o.k1 = 1.0;
+  o.resolution = 0.2;
+  const H2HinfPiResult fresh_res = design(o, false), res = design(o, true);
+  expect_same_design(res, fresh_res, "resolution 0.2");
+  EXPECT_EQ(res.evaluated_grid_points, fresh_res.evaluated_grid_points);
+  o.resolution = 0.1;
+  o.max_bandwidth = 20.0;  // the box and the limit
+  const H2HinfPiResult fresh_bw = design(o, false), bw = design(o, true);
+  expect_same_design(bw, fresh_bw, "max_bandwidth 20");
+  EXPECT_EQ(bw.evaluated_grid_points, fresh_bw.evaluated_grid_points);
+  o.max_bandwidth = 0.0;
+  const TransferFunction P2 = tf({2.5}, {1.0, 6.0, 11.0, 6.0});  // another plant
+  o.keep_grid = true;
+  const H2HinfPiResult other = h2hinf_pi(P2, P0, o);
+  o.keep_grid = false;
+  const H2HinfPiResult other_fresh = h2hinf_pi(P2, P0, o);
+  expect_same_design(other, other_fresh, "another plant");
+  EXPECT_EQ(other.evaluated_grid_points, other_fresh.evaluated_grid_points);
+  // Only the last two problems are kept: the first one, four problems ago, is computed again.
+  const H2HinfPiResult back = design(o, true);
+  expect_same_design(back, fresh08, "the first problem again");
+  EXPECT_EQ(back.evaluated_grid_points, fresh08.evaluated_grid_points);
+}
+
 TEST(H2HinfPi, BadInputsNameTheArgument) {
   const TransferFunction P = plant(), P0 = load_path();
   // A zero at s = 0 cancels the integrator (section II).

@@ -112,6 +112,10 @@ struct H2HinfPiOptions {
   bool refine = true;
   /// Called with the fraction done in [0, 1] (e.g. a progress bar on a terminal).
   std::function<void(double)> progress;
+  /// Keep the region box and the grid's E2 quadratics (pass 1) of the last designs, for the
+  /// next design of the same P, P0, k1, resolution and max_bandwidth (a tuner's moves of
+  /// alpha or k2): the same result, without computing a point twice.  false: all afresh.
+  bool keep_grid = true;
 };
 
 /// One row of the trade-off (Tables 1-2 of the paper).
@@ -134,6 +138,9 @@ struct H2HinfPiResult {
   ChoParkGains chosen;  ///< the knee row's gains (the refined row when refine)
   Pid2 controller;      ///< chosen, canonical
   std::vector<std::string> warnings;
+  /// Grid points whose E2 quadratic this call computed (the others visited were kept from an
+  /// earlier design of the same problem, H2HinfPiOptions::keep_grid).
+  std::size_t evaluated_grid_points = 0;
 };
 
 /// The whole design.  Throws std::invalid_argument naming the argument: P or P0 not strictly
