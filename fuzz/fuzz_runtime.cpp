@@ -57,12 +57,15 @@ bool finite(T x) {
   return scalar_traits<T>::is_finite(x);
 }
 
-/// The limits in the controller's units, as derive() converts them.
+/// The limits in the controller's units, as derive() converts them: the full scale is Q31's,
+/// double and float work in physical units (a harness fault of the first version, which divided
+/// by it for every type: found when a corpus input gave u_full_scale = 1.8e308 to a double Rst).
 template <class T>
 void expect_within(T u, double u_min, double u_max, double u_full_scale) {
   using tr = scalar_traits<T>;
   if (!finite(u)) fail("a controller that is not faulted returned a non-finite output");
-  const T lo = tr::from_double(u_min / u_full_scale), hi = tr::from_double(u_max / u_full_scale);
+  const double us = tr::is_fixed ? u_full_scale : 1.0;
+  const T lo = tr::from_double(u_min / us), hi = tr::from_double(u_max / us);
   if (u < lo || hi < u) fail("the output is outside [u_min, u_max]");
 }
 

@@ -227,4 +227,20 @@ constexpr T clamp(T x, T lo, T hi) {
   return a < hi ? a : hi;
 }
 
+/// The output limits in T's units, u / us (us: the Q31 full scale, 1 for double and float).
+/// A finite limit beyond T's range (float: 3.4e38) would become +-inf and pin the output
+/// there, and two limits that round to one value leave no range (u_min = 1.79768e308,
+/// u_max = 1.79769e308 are both +inf in float): both are refused, naming the limit
+/// (fuzz_runtime findings, tests/runtime/test_fuzz_findings.cpp).
+template <class T>
+Status scalar_limits(double u_min, double u_max, double us, T& lo, T& hi) {
+  using tr = scalar_traits<T>;
+  lo = tr::from_double(u_min / us);
+  hi = tr::from_double(u_max / us);
+  if (std::isfinite(u_min) && !tr::is_finite(lo)) return invalid("u_min", "out of the scalar type's range");
+  if (std::isfinite(u_max) && !tr::is_finite(hi)) return invalid("u_max", "out of the scalar type's range");
+  if (!(lo < hi)) return invalid("u_max", "must be greater than u_min in the scalar type (they round to one value)");
+  return Status{};
+}
+
 }  // namespace twodof::runtime

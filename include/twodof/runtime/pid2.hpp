@@ -175,12 +175,7 @@ Status derive(const Pid2Params& p, Pid2Coeffs<T>& k) {
   if (!ok) return invalid("Ki", "the integral step Ki Ts is out of the scalar type's range (rescale)");
   k.ar = tr::gain_from_double(ar, ok);
   if (!ok) return invalid("Tt", "the tracking gain Ts/Tt is out of the scalar type's range");
-  k.u_min = tr::from_double(p.u_min / us);
-  k.u_max = tr::from_double(p.u_max / us);
-  // a finite limit beyond the type's range (float: 3.4e38) would become +-inf and pin the
-  // output there (u_min = 2.9e306 in float; a fuzz_runtime finding)
-  if (std::isfinite(p.u_min) && !tr::is_finite(k.u_min)) return invalid("u_min", "out of the scalar type's range");
-  if (std::isfinite(p.u_max) && !tr::is_finite(k.u_max)) return invalid("u_max", "out of the scalar type's range");
+  if (const Status s = scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max); !s.ok()) return s;
   k.rate_limited = std::isfinite(p.rate_max);
   k.du = k.rate_limited ? tr::from_double(p.rate_max * Ts / us) : T{};
   k.anti_windup = p.anti_windup;

@@ -220,9 +220,7 @@ Status derive(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
   k.form = form;
   if (form == RstForm::delta) {
     if (!derive_delta<Tp, N>(p, k)) return invalid("R", "a coefficient is out of the scalar type's range (rescale)");
-    k.u_min = tr::from_double(p.u_min / us);
-    k.u_max = tr::from_double(p.u_max / us);
-    return Status{};
+    return scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max);
   }
   for (int j = 0; j <= N; ++j) {
     const double rj = p.R[j] / r0, aoj = ao_zero ? 0.0 : p.Ao[j];
@@ -232,9 +230,7 @@ Status derive(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
     k.g[j] = tr::gain_from_double(j == 0 ? 0.0 : (p.anti_windup ? aoj - rj : 0.0), ok); all = all && ok;
   }
   if (!all) return invalid("R", "a coefficient is out of the scalar type's range (rescale)");
-  k.u_min = tr::from_double(p.u_min / us);
-  k.u_max = tr::from_double(p.u_max / us);
-  return Status{};
+  return scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max);
 }
 
 /// Validate coefficients computed elsewhere (a target's Rst(const RstCoeffs&)): Tp only.

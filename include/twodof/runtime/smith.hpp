@@ -161,9 +161,7 @@ class Smith {
       if (r) { kr_[nr_] = k; lr_[nr_++] = t.lag; } else { kx_[nx_] = k; lx_[nx_++] = t.lag; }
     }
     two_dof_ = two;
-    u_min_ = tr::from_double(p.u_min / us);
-    u_max_ = tr::from_double(p.u_max / us);
-    return Status{};
+    return scalar_limits(p.u_min, p.u_max, us, u_min_, u_max_);
   }
 
   G ku_[2 * MaxTaps]{};  ///< u taps (-F, +H), non-zero only

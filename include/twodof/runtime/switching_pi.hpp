@@ -104,8 +104,7 @@ Status derive(const SwitchingPiParams& p, SwitchingPiCoeffs<T>& k) {
   if (!ok) return invalid("Tt", range);
   k.gamma1 = tr::from_double(p.gamma1 / ys);
   k.gamma2 = tr::from_double(p.gamma2 / ys);
-  k.u_min = tr::from_double(p.u_min / us);
-  k.u_max = tr::from_double(p.u_max / us);
+  if (const Status s = scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max); !s.ok()) return s;
   k.anti_windup = p.anti_windup;
   if (p.band_switch != BandSwitch::restart && p.band_switch != BandSwitch::bumpless)
     return invalid("band_switch", "must be restart or bumpless");
