@@ -107,13 +107,28 @@
       return {ok: false, data: {error: 'server: not reachable (' + e.message + ')'}};
     }
     let data, text = '';
+    const tHeaders = performance.now();
     try {
       text = await res.text();
       data = JSON.parse(text);
     } catch (e) {
       data = {error: 'server: HTTP ' + res.status + ' without JSON'};
     }
-    return {ok: res.ok, data, bytes: text.length};
+    return {ok: res.ok, data, bytes: text.length, net: netTiming(path, tHeaders)};
+  }
+
+  // Where the time of the last request to `path` went (Resource Timing; the buffer is emptied,
+  // so that it never fills): queue (to the request's start: connection setup, a socket),
+  // wait (request sent to the answer's first byte: the server), body (its transfer), parse
+  // (text and JSON.parse after the headers).
+  function netTiming(path, tHeaders) {
+    const entries = performance.getEntriesByType('resource').filter((e) => e.name.endsWith(path.split('?')[0]));
+    performance.clearResourceTimings();
+    const e = entries[entries.length - 1];
+    if (!e || !e.requestStart) return null;
+    return {queue_ms: e.requestStart - e.startTime, new_connection: e.connectEnd > e.connectStart,
+            wait_ms: e.responseStart - e.requestStart, body_ms: e.responseEnd - e.responseStart,
+            parse_ms: performance.now() - Math.max(tHeaders, e.responseEnd)};
   }
 
   function painted() {  // after the frame that shows the new DOM
@@ -136,14 +151,30 @@
     st.idleWaiters.splice(0).forEach((w) => w());
   }
 
+  // Method auto's trade-off over Ms is nine more designs (20-30 ms of the server's CPU when wc,
+  // focus or N move; the rows are kept while Ms, b, c or overshoot move), and the page draws
+  // none of it: a move asks for the SPEC with tradeoff = false, draws that, and then, when no
+  // other move waits, asks for the SPEC itself, whose answer (the same design, verdict and
+  // curves, and the trade-off rows) becomes the page's design: what Save SPEC and `twodof
+  // design --json` give.  st.moves calls the two answers "design" and "rest" ("all": one).
+  function withoutTradeoff(spec) {
+    const d = spec.design;
+    if (!d || d.method !== 'auto' || d.tradeoff === false) return null;
+    const ask = clone(spec);
+    ask.design.tradeoff = false;
+    return ask;
+  }
+
   async function sendNext() {
     if (!st.pending) return settled();
-    const {spec, t0, source} = st.pending;
+    const {spec, t0, source, rest} = st.pending;
     st.pending = null;
     st.inFlight = true;
     setBusy(true);
+    const first = rest ? null : withoutTradeoff(spec);
+    const part = rest ? 'rest' : first ? 'design' : 'all';
     const tSend = performance.now();
-    const {ok, data, bytes} = await postJson('/api/design', spec);
+    const {ok, data, bytes, net} = await postJson('/api/design', first || spec);
     const tReceived = performance.now();
     st.inFlight = false;
     if (ok) {
@@ -160,7 +191,8 @@
       st.drawing -= 1;
       st.moves.push({source, redraw_ms: tDrawn - t0, server_ms: data.server_ms, server_cpu_ms: data.server_cpu_ms,
                      fetch_ms: tReceived - tSend, render_ms: tDrawn - tReceived,
-                     script_ms: tRendered - tRender, bytes, cached: !!data.cached});
+                     script_ms: tRendered - tRender, bytes, cached: !!data.cached, net, part});
+      if (first && !st.pending && !st.inFlight) st.pending = {spec, t0: performance.now(), source, rest: true};
     } else {
       showError(data.error || 'server: refused', source);
       if (!st.pending) {  // keep the last good design: edits continue from it
@@ -818,6 +850,15 @@
     $('export-c').addEventListener('click', exportC);
     render();
     await painted();
+    // The opened SPEC once more, answered from the server's kept answers and drawn as any
+    // answer (nothing changes on the page): the first slider move then finds the request
+    // path, the parsing and the drawing code warm instead of paying for them itself.
+    const {ok, data} = await postJson('/api/design', st.spec);
+    if (ok && st.last === session.initial && !st.pending && !st.inFlight) {
+      st.last = data;
+      render();
+      await painted();
+    }
   }
 
   // For people who script the page, and for the browser test (tests/serve/browser/).

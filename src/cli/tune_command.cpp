@@ -10,6 +10,7 @@
 // (experiment data) is read once, at start; a request whose [plant] differs from the SPEC's and
 // names a data file is refused, so that the page cannot make the server read any other file.
 #include <fcntl.h>
+#include <malloc.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -172,6 +173,11 @@ bool loopback(const std::string& host) {
 }  // namespace
 
 int tune_command(const TuneArgs& a) {
+  // One malloc arena: the server's designs run one at a time (its design mutex), so its worker
+  // threads need no arenas of their own, and each would start with fresh pages to fault in (on
+  // the 2-core VM of docs/benchmarks.md a page costs ~20 us: a thread's first design took
+  // 5.2-7.4 ms CPU instead of 4.0-5.4 ms with the arena the start-up design warmed).
+  mallopt(M_ARENA_MAX, 1);
   const toml::table spec = load_spec_file(a.spec);
   CliTuneBackend backend(spec, a.spec);
   serve::TuneSession session;

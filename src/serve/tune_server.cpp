@@ -294,6 +294,9 @@ void TuneServer::Impl::routes(TuneServer&) {
 TuneServer::TuneServer(const TuneBackend& backend, TuneSession session, ServerOptions options)
     : impl_(std::make_unique<Impl>(backend, std::move(session), std::move(options))) {
   impl_->initial = impl_->design_response(impl_->session.spec);
+  // the opened SPEC's answer is the first one kept: the page asks for it at start (to warm its
+  // request path, tune.js) and whenever a knob is dragged back to where it opened
+  impl_->cache.emplace_front(impl_->session.spec.dump(), impl_->initial);
   impl_->routes(*this);
 }
 

@@ -135,6 +135,39 @@ TEST_F(TuneApi, DesignAnswersWhatTheCommandLinePrints) {
   EXPECT_GT(j["server_ms"].get<double>(), 0.0);
 }
 
+// The last answers are kept by their SPEC (a slider dragged back asks again), the opened
+// SPEC's from the start: a kept answer is the computed one but for its timing and "cached".
+TEST_F(TuneApi, KeptAnswersAreTheComputedOnes) {
+  const auto without_timing = [](json j) {
+    for (const char* k : {"server_ms", "server_cpu_ms", "cached"}) j.erase(k);
+    return j;
+  };
+  const auto session = client_->Get("/api/session");
+  ASSERT_TRUE(session);
+  const json s = json::parse(session->body);
+  const auto opened = post("/api/design", s["spec"]);
+  ASSERT_TRUE(opened);
+  ASSERT_EQ(opened->status, 200) << opened->body;
+  const json o = json::parse(opened->body);
+  EXPECT_EQ(o["cached"], true);  // the opened SPEC's, kept since the start
+  EXPECT_EQ(without_timing(o), without_timing(s["initial"]));
+  const json first = json::parse(post("/api/design", motor_spec(17.0))->body);
+  EXPECT_EQ(first["cached"], false);
+  const json other = json::parse(post("/api/design", motor_spec(18.0))->body);
+  EXPECT_EQ(other["cached"], false);
+  EXPECT_NE(other["design"], first["design"]);
+  const json again = json::parse(post("/api/design", motor_spec(17.0))->body);
+  EXPECT_EQ(again["cached"], true);
+  EXPECT_EQ(without_timing(again), without_timing(first));
+  // any change of the SPEC is another answer
+  json changed = motor_spec(17.0);
+  changed["simulation"]["horizon"] = 0.5;
+  const json c = json::parse(post("/api/design", changed)->body);
+  EXPECT_EQ(c["cached"], false);
+  EXPECT_EQ(c["design"], first["design"]);
+  EXPECT_NE(c["curves"], first["curves"]);
+}
+
 TEST_F(TuneApi, BadSpecIs400WordedAsTheCommandLine) {
   struct Case {
     json spec;

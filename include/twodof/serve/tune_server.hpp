@@ -18,7 +18,8 @@
 //                            "baseline": {"label", "verdict", "curves", "metrics"} | null,
 //                            "notes": [...], "server_ms", "server_cpu_ms", "cached"}: the
 //                           wall and CPU time of this answer; the last 32 responses
-//                           are kept by their SPEC (a slider dragged back), "cached" says so
+//                           are kept by their SPEC (a slider dragged back), the opened
+//                           SPEC's from the start, "cached" says so
 //   POST /api/spec         body: a SPEC -> {"toml": <a TOML that `twodof design` reproduces>,
 //                           "file": <a file name>}
 //   POST /api/codegen?type=double|float|q31  body: a SPEC -> {"files": [{"name", "text"}]},

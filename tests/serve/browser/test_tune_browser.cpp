@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -375,6 +376,19 @@ TEST(TuneBrowser, EveryTunableMethodsKnobsDesignAsTheCommandLine) {
     measure(page, e.file.substr(0, e.file.size() - 5), e.knob, e.positions);
     EXPECT_NE(page.state("last.design"), before);
     EXPECT_TRUE(page.state("good.design").contains(e.knob));  // the knob is in the SPEC now
+    if (e.method == "auto") {
+      // a wc move redesigns the trade-off's nine rows: the page draws the design asked for
+      // without them, then takes the whole SPEC's answer (tune.js, withoutTradeoff)
+      measure(page, "011_auto_third_order_pid (wc)", "wc", {0.45, 0.55, 0.5});
+      std::map<std::string, int> parts;
+      for (const json& m : latency_log()["011_auto_third_order_pid (wc)"]["moves"]) ++parts[m.value("part", "")];
+      EXPECT_GE(parts["design"], 2);
+      EXPECT_EQ(parts["rest"], parts["design"]);  // each drawn design completed (one move at a time)
+      EXPECT_TRUE(page.state("last.design").contains("tradeoff"));
+      EXPECT_FALSE(page.state("good.design").contains("tradeoff"));  // the SPEC is the person's
+      expect_cli_design_equals(write_file(dir, "011_wc.toml", page.download("#save-spec", "011_auto_third_order_pid_tuned.toml")),
+                               page.state("last.design"));
+    }
     if (e.method == "auto") {  // the setpoint weight knob: given instead of chosen
       page.type_number("b", "0.8");
       EXPECT_EQ(page.state("good.design.b"), 0.8);
@@ -397,16 +411,25 @@ class LatencyReport : public ::testing::Environment {
     std::printf("%-34s %6s %14s %14s %14s %8s\n", "example", "moves", "redraw med/max", "server med/max",
                 "server CPU", "KB med");
     for (const auto& [name, entry] : log.items()) {
-      std::vector<double> redraw, server, cpu, kb;
-      for (const auto& m : entry["moves"])
+      std::vector<double> redraw, server, cpu, kb, rest_cpu;
+      for (const auto& m : entry["moves"]) {
+        if (m.value("part", "") == "rest") {  // auto's trade-off rows, after the drawn design
+          if (!m.value("cached", false)) rest_cpu.push_back(m["server_cpu_ms"]);
+          continue;
+        }
         if (!m.value("cached", false))
           redraw.push_back(m["redraw_ms"]), server.push_back(m["server_ms"]), cpu.push_back(m["server_cpu_ms"]),
               kb.push_back(m.value("bytes", 0.0) / 1000.0);
+      }
       if (redraw.empty()) continue;
       for (auto* v : {&redraw, &server, &cpu, &kb}) std::sort(v->begin(), v->end());
       std::printf("%-34s %6zu %7.1f/%6.1f %7.1f/%6.1f %7.1f/%6.1f %8.1f\n", name.c_str(), redraw.size(),
                   redraw[redraw.size() / 2], redraw.back(), server[server.size() / 2], server.back(),
                   cpu[cpu.size() / 2], cpu.back(), kb[kb.size() / 2]);
+      std::sort(rest_cpu.begin(), rest_cpu.end());
+      if (!rest_cpu.empty())
+        std::printf("%-34s %6zu then the whole SPEC (its trade-off rows), server CPU %7.1f/%6.1f\n", "",
+                    rest_cpu.size(), rest_cpu[rest_cpu.size() / 2], rest_cpu.back());
     }
     std::printf("(cached answers left out) load average: %s", twodof::testing::read_text_file("/proc/loadavg").c_str());
     std::printf("written to %s\n", path.c_str());
