@@ -152,14 +152,8 @@ class Chromium {
         }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     for (;;) {
-      const double left = std::chrono::duration<double, std::milli>(deadline - std::chrono::steady_clock::now()).count();
-      if (left <= 0) throw std::runtime_error("chromium: timed out waiting for " + what);
-      pollfd p{read_fd_, POLLIN, 0};
-      if (poll(&p, 1, static_cast<int>(left) + 1) <= 0) continue;
-      char buf[65536];
-      const ssize_t n = ::read(read_fd_, buf, sizeof buf);
-      if (n <= 0) throw std::runtime_error("chromium: exited while waiting for " + what + " (see chromium.log)");
-      buffer_.append(buf, static_cast<std::size_t>(n));
+      // the messages already read first: one read can bring several (a download's begin and
+      // its completion), and the pipe has nothing more to say about those read before
       for (std::size_t nul; (nul = buffer_.find('\0')) != std::string::npos;) {
         json m = json::parse(buffer_.substr(0, nul));
         buffer_.erase(0, nul + 1);
@@ -169,6 +163,14 @@ class Chromium {
         }
         if (!m.contains("id")) pending_events_.push_back(std::move(m));
       }
+      const double left = std::chrono::duration<double, std::milli>(deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0) throw std::runtime_error("chromium: timed out waiting for " + what);
+      pollfd p{read_fd_, POLLIN, 0};
+      if (poll(&p, 1, static_cast<int>(left) + 1) <= 0) continue;
+      char buf[65536];
+      const ssize_t n = ::read(read_fd_, buf, sizeof buf);
+      if (n <= 0) throw std::runtime_error("chromium: exited while waiting for " + what + " (see chromium.log)");
+      buffer_.append(buf, static_cast<std::size_t>(n));
     }
   }
 
