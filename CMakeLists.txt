@@ -16,6 +16,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(TWODOF_BUILD_TESTS "Build the tests" ON)
 option(TWODOF_BUILD_BENCH "Build the benchmarks" ON)
+option(TWODOF_BUILD_TARGET_TESTS "Build the Cortex-M images and their QEMU tests (tests/target; needs gcc-arm-none-eabi and qemu-system-arm)" ON)
 option(TWODOF_BUILD_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 # Sanitizers for everything built here, e.g. -DTWODOF_SANITIZE=address,undefined (scripts/fuzz.sh):
 # any error report ends the program.
@@ -246,6 +247,9 @@ if(TWODOF_BUILD_TESTS)
   endif()
   # Extra per-folder CMake (e.g. the C++17 -fno-exceptions compile check of runtime/).
   foreach(folder runtime install codegen target serve)
+    if(folder STREQUAL "target" AND NOT TWODOF_BUILD_TARGET_TESTS)
+      continue()
+    endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${folder}/CMakeLists.txt)
       add_subdirectory(tests/${folder})
     endif()

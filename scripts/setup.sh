@@ -9,8 +9,10 @@ pkgs=(g++ cmake ninja-build pkg-config make
       valgrind chromium libcpp-httplib-dev
       gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
       cppcheck python3)
-# tests/codegen: the generated C compiled by clang too (cppcheck's MISRA addon needs python3)
-pkgs+=(clang)
+# tests/codegen: the generated C compiled by clang too (cppcheck's MISRA addon needs python3);
+# scripts/build.sh --sanitize and scripts/fuzz.sh: clang's sanitizer and libFuzzer runtimes
+# (libclang-rt-14-dev is only a recommendation of clang-14, which --no-install-recommends skips)
+pkgs+=(clang libclang-rt-14-dev)
 if [ "${1:-}" = "--bench" ]; then pkgs+=(python3-scipy python3-numpy octave octave-control hyperfine); fi
 missing=()
 for p in "${pkgs[@]}"; do
