@@ -3,6 +3,7 @@
 // under twodof/runtime/).  Header-only, C++17, no heap, no exceptions, no RTTI, no Eigen.
 #include "twodof/runtime/fixed_point.hpp"
 #include "twodof/runtime/status.hpp"
+#include "twodof/runtime/shadow_set.hpp"
 #include "twodof/runtime/pid2.hpp"
 #include "twodof/runtime/rst.hpp"
 #include "twodof/runtime/anti_windup.hpp"

@@ -234,6 +234,15 @@ std::string integrate_lines(const Emitter& E, runtime::AntiWindup mode, const st
   return indent + x + " = " + E.add(x, inc) + ";\n";
 }
 
+// The test by which NAME_retune refuses the gain expression x of a new coefficient set: not
+// finite, or (Q31) a shift outside [1, 62], a mantissa of INT32_MIN, or a non-zero gain at
+// another shift than the code's literal (a zero gain's product is 0 at every shift in [1, 62]).
+std::string gain_refused(const Emitter& E, const std::string& x) {
+  if (!E.fixed()) return "isfinite(" + x + ") == 0";
+  return "(" + x + ".sh < 1) || (" + x + ".sh > 62) || (" + x + ".m == INT32_MIN) || ((" + x + ".m != 0) && (" + x +
+         ".sh != " + E.shift(x) + "))";
+}
+
 const char* anti_windup_name(runtime::AntiWindup a) {
   switch (a) {
     case runtime::AntiWindup::none: return "none";
@@ -501,14 +510,7 @@ CFiles pid2_files(const runtime::Pid2Params& p, const Api& api, const COrigin& o
   // retune, set_limits, the mode
   c << "static int check(const " << N << "_coeffs* k) {\n";
   c << "  int ok = 1;\n";
-  for (const char* g : kGains) {
-    const std::string x = std::string("k->") + g;
-    // Q31: the shift of the code (a zero gain's product is 0 at every shift in [1, 62])
-    const std::string bad = fl ? "isfinite(" + x + ") == 0"
-                               : "(" + x + ".sh < 1) || (" + x + ".sh > 62) || (" + x + ".m == INT32_MIN) || ((" + x +
-                                     ".m != 0) && (" + x + ".sh != " + E.shift(x) + "))";
-    c << "  if (" << bad << ") {\n    ok = 0;\n  }\n";
-  }
+  for (const char* g : kGains) c << "  if (" << gain_refused(E, std::string("k->") + g) << ") {\n    ok = 0;\n  }\n";
   c << "  if (!(k->u_min < k->u_max)) {\n    ok = 0;\n  }\n"
     << "  if ((k->rate_limited != 0) && !(k->du > " << E.zero() << ")) {\n    ok = 0;\n  }\n"
     << "  if ((k->anti_windup < 0) || (k->anti_windup > 2)) {\n    ok = 0;\n  }\n  return ok;\n}\n\n";
@@ -762,74 +764,127 @@ template <class T>
 CFiles switching_pi_files(const runtime::SwitchingPiParams& p, const Api& api, const COrigin& origin) {
   const bool restart = p.band_switch == runtime::BandSwitch::restart;
   const auto k = derived<runtime::SwitchingPiCoeffs<T>>(p);
-  const Emitter& E = api.E;
-  const std::string Ty = api.Ty, Gt = api.gain_type();
+  Emitter E = api.E;
+  const std::string Ty = api.Ty, Gt = api.gain_type(), S = api.state();
   const std::string& name = api.name;
+  const bool fl = !E.fixed();
   const bool back_calc = p.anti_windup == runtime::AntiWindup::back_calculation;
+  static constexpr const char* kGains[] = {"k1", "b1", "k2", "b2", "ar"};
+  if constexpr (std::is_same_v<T, runtime::Q31>) {
+    // Q31: every gain at its design shift, in force (s->k) and offered to retune (k), as Pid2's
+    const runtime::Q31Gain g[] = {k.k1, k.b1, k.k2, k.b2, k.ar};
+    for (int i = 0; i < 5; ++i) {
+      E.fix_shift(std::string("s->k.") + kGains[i], g[i]);
+      E.fix_shift(std::string("k->") + kGains[i], g[i]);
+    }
+  }
   std::ostringstream what;
   what << "SwitchingPi G1 = " << p.delta << " + " << p.mu << "/s, G2 = " << p.delta1 << " + " << p.mu1
        << "/s, bands gamma1 = " << p.gamma1 << ", gamma2 = " << p.gamma2 << "; band switch "
        << (restart ? "restart" : "bumpless") << "; " << twodof::to_string(p.method) << "; anti-windup "
        << anti_windup_name(p.anti_windup) << (restart && back_calc ? " (clamping in the outer bands)" : "");
+  const std::string api_lines =
+      " * " + name + "_band(&s) is the band of the last compute: 1, 0 or -1.  " + name + "_init(&s) starts\n"
+      " * from rest; " + name + "_reset(&s) and " + name + "_reset_to(&s, u0, r0, y0) (a loop at rest at r0, y0\n"
+      " * with output u0) restart it; " + name + "_retune(&s, &k) swaps in new coefficients, bumplessly (G1's\n"
+      " * integral absorbs the change of the direct terms), and " + name + "_set_limits(&s, lo, hi) new limits\n"
+      " * (0: done, -1: refused).  The design's coefficients are " + name + "_COEFFS; the band-switch rule and\n"
+      " * the anti-windup are those of this code." +
+      (fl ? std::string()
+          : "\n * Q31: every gain's shift is a constant of this code (" + name + "_COEFFS's); " + name + "_retune refuses a\n"
+            " * set in which a non-zero gain has another shift (regenerate for gains of other binades).");
   const std::string comment = comment_block(name, noted(origin, what.str(), p.u_min, p.u_max),
       "error-judgment switching 2DOF PI, u = G1 (r - y) + gamma G2 y (runtime::SwitchingPi)", E.ctype(), p.Ts,
-      p.y_full_scale, p.u_full_scale, " * " + name + "_band(&s) is the band of the last compute: 1, 0 or -1.",
+      p.y_full_scale, p.u_full_scale, api_lines,
       "e, sy (gamma y) in units of y_full_scale; x1, x2, v, u in units of u_full_scale.");
-  const std::string fields = "  " + Ty + " x1; /* G1's integral */\n  " + Ty + " x2; /* G2's integral (of gamma y) */\n  " +
+  const std::string types =
+      "/* runtime::SwitchingPiCoeffs: v = k1 e + x1 + (k2 gamma y + x2); update: x1 += b1 e (+ ar (u_a - v)\n"
+      "   with back-calculation), x2 += b2 gamma y; the bands gamma1 > 0 > gamma2; the limits */\n"
+      "typedef struct {\n" + members(Gt, {"k1", "b1", "k2", "b2", "ar"}) +
+      members(Ty, {"gamma1", "gamma2", "u_min", "u_max"}) + "} " + name + "_coeffs;\n\n";
+  const std::string fields = "  " + name + "_coeffs k; /* the coefficients in force */\n  " + Ty +
+                             " x1; /* G1's integral */\n  " + Ty + " x2; /* G2's integral (of gamma y) */\n  " +
                              Ty + " e;\n  " + Ty + " sy; /* gamma y */\n  " + Ty + " v;\n  " + Ty + " u;\n"
                              "  int gamma; /* band of the last compute: 1, 0, -1 */\n  int started;\n  int fault;\n";
-  const std::string decls = basic_decls(api) + "int " + name + "_band(const " + api.state() + "* s);\n";
-  // the constants at block scope, in the one function that uses each (MISRA C:2012 rule 8.9)
-  const auto gain = [&](const std::string& n, auto g) {
-    return "  static const " + Gt + " " + n + " = " + E.gain(g) + ";\n";
+  const std::string decls = "extern const " + name + "_coeffs " + name + "_COEFFS;\n\n" + basic_decls(api) +
+                            "int " + name + "_band(const " + S + "* s);\n"
+                            "void " + name + "_reset(" + S + "* s);\n"
+                            "void " + name + "_reset_to(" + S + "* s, " + Ty + " u0, " + Ty + " r0, " + Ty + " y0);\n"
+                            "int " + name + "_retune(" + S + "* s, const " + name + "_coeffs* k);\n"
+                            "int " + name + "_set_limits(" + S + "* s, " + Ty + " u_min, " + Ty + " u_max);\n";
+  // eq 14 (runtime band(), band_signal()): g and sy from e and y, as compute and reset_to use them
+  const auto band_lines = [&](const std::string& e, const std::string& y, const std::string& in) {
+    return in + "if (" + e + " > s->k.gamma1) { /* eq 14 */\n" + in + "  g = 1;\n" + in + "} else if (" + e +
+           " <= s->k.gamma2) {\n" + in + "  g = -1;\n" + in + "} else {\n" + in + "  g = 0;\n" + in + "}\n" + in +
+           "if (g > 0) {\n" + in + "  sy = " + y + ";\n" + in + "} else if (g < 0) {\n" + in + "  sy = " + E.neg(y) +
+           ";\n" + in + "} else {\n" + in + "  sy = " + E.zero() + ";\n" + in + "}\n";
   };
-  const auto value = [&](const std::string& n, T v) { return "  static const " + Ty + " " + n + " = " + E.value(v) + ";\n"; };
   std::ostringstream c;
-  c << api.init() << value("U0", runtime::clamp(T{}, k.u_min, k.u_max)) << "  s->x1 = " << E.zero() << ";\n  s->x2 = "
-    << E.zero() << ";\n  s->e = " << E.zero() << ";\n  s->sy = " << E.zero() << ";\n  s->v = " << E.zero()
-    << ";\n  s->u = U0;\n  s->gamma = 0;\n  s->started = 0;\n  s->fault = 0;\n}\n\n";
+  c << "const " << name << "_coeffs " << name << "_COEFFS = {\n  " << E.gain(k.k1) << ", " << E.gain(k.b1) << ", "
+    << E.gain(k.k2) << ", " << E.gain(k.b2) << ", " << E.gain(k.ar) << ",\n  " << E.value(k.gamma1) << ", "
+    << E.value(k.gamma2) << ", " << E.value(k.u_min) << ", " << E.value(k.u_max) << "\n};\n\n";
+  // reset, reset_to, init
+  c << "void " << name << "_reset(" << S << "* s) {\n  s->x1 = " << E.zero() << ";\n  s->x2 = " << E.zero()
+    << ";\n  s->e = " << E.zero() << ";\n  s->sy = " << E.zero() << ";\n  s->v = " << E.zero()
+    << ";\n  s->u = clamp_value(" << E.zero() << ", s->k.u_min, s->k.u_max);\n  s->gamma = 0;\n  s->started = 0;\n"
+    << "  s->fault = 0;\n}\n\n";
+  c << "void " << name << "_reset_to(" << S << "* s, " << Ty << " u0, " << Ty << " r0, " << Ty << " y0) {\n  " << Ty
+    << " e;\n  " << Ty << " sy;\n  int g;\n  " << name << "_reset(s);\n  e = " << E.sub("r0", "y0") << ";\n"
+    << band_lines("e", "y0", "  ")
+    << "  s->x1 = " << E.sub("u0", E.add(E.mul("s->k.k1", "e"), E.add(E.mul("s->k.k2", "sy"), "s->x2"))) << ";\n"
+    << "  s->e = e;\n  s->sy = sy;\n  s->gamma = g;\n  s->v = u0;\n  s->u = clamp_value(u0, s->k.u_min, s->k.u_max);\n"
+    << "  s->started = 1;\n}\n\n";
+  c << api.init() << "  s->k = " << name << "_COEFFS;\n  " << name << "_reset(s);\n}\n\n";
   // compute (one exit): a faulted controller holds its output
-  c << api.compute() << gain("K1", k.k1) << gain("K2", k.k2) << value("GAMMA1", k.gamma1) << value("GAMMA2", k.gamma2)
-    << value("U_MIN", k.u_min) << value("U_MAX", k.u_max) << "  " << Ty << " e;\n  " << Ty << " sy;\n  " << Ty
-    << " v;\n  int g;\n  if (s->fault == 0) {\n"
-    << "    e = " << E.sub("r", "y") << ";\n"
-    << "    if (e > GAMMA1) { /* eq 14 */\n      g = 1;\n    } else if (e <= GAMMA2) {\n      g = -1;\n    } else {\n"
-    << "      g = 0;\n    }\n"
-    << "    if (g > 0) {\n      sy = y;\n    } else if (g < 0) {\n      sy = " << E.neg("y") << ";\n    } else {\n"
-    << "      sy = " << E.zero() << ";\n    }\n"
+  c << api.compute() << "  " << Ty << " e;\n  " << Ty << " sy;\n  " << Ty << " v;\n  int g;\n  if (s->fault == 0) {\n"
+    << "    e = " << E.sub("r", "y") << ";\n" << band_lines("e", "y", "    ")
     << "    if ((g != s->gamma) && (s->started != 0)) {\n"
     << (restart ? "      s->x2 = " + E.zero() + "; /* restart: G2 starts afresh */\n"
-                : "      s->x1 = " + E.add("s->x1", E.sub(E.mul("K2", "s->sy"), E.mul("K2", "sy"))) +
+                : "      s->x1 = " + E.add("s->x1", E.sub(E.mul("s->k.k2", "s->sy"), E.mul("s->k.k2", "sy"))) +
                       "; /* bumpless: v(new band) = v(old band) */\n")
     << "    }\n"
-    << "    v = " << E.add(E.add(E.mul("K1", "e"), "s->x1"), E.add(E.mul("K2", "sy"), "s->x2")) << ";\n";
-  if (!E.fixed()) c << "    if (isfinite(v) == 0) {\n      s->fault = 1;\n    } else {\n";
-  const std::string in = E.fixed() ? "    " : "      ";
-  c << in << "s->u = " + E.fn("clamp") + "(v, U_MIN, U_MAX);\n" << in << "s->e = e;\n" << in << "s->sy = sy;\n" << in
-    << "s->gamma = g;\n" << in << "s->v = v;\n" << in << "s->started = 1;\n" << (E.fixed() ? "" : "    }\n")
+    << "    v = " << E.add(E.add(E.mul("s->k.k1", "e"), "s->x1"), E.add(E.mul("s->k.k2", "sy"), "s->x2")) << ";\n";
+  if (fl) c << "    if (isfinite(v) == 0) {\n      s->fault = 1;\n    } else {\n";
+  const std::string in = fl ? "      " : "    ";
+  c << in << "s->u = clamp_value(v, s->k.u_min, s->k.u_max);\n" << in << "s->e = e;\n" << in << "s->sy = sy;\n" << in
+    << "s->gamma = g;\n" << in << "s->v = v;\n" << in << "s->started = 1;\n" << (fl ? "    }\n" : "")
     << "  }\n  return s->u;\n}\n\n";
   // update (one exit)
-  c << api.update() << gain("B1", k.b1) << gain("B2", k.b2) << (back_calc ? gain("AR", k.ar) : "") << "  " << Ty
-    << " inc;\n  if (" << (E.fixed() ? "s->fault == 0" : "(s->fault == 0) && (isfinite(u_applied) != 0)") << ") {\n"
-    << "    inc = " << E.mul("B1", "s->e") << ";\n";
+  c << api.update() << "  " << Ty << " inc;\n  if (" << (fl ? "(s->fault == 0) && (isfinite(u_applied) != 0)" : "s->fault == 0")
+    << ") {\n    inc = " << E.mul("s->k.b1", "s->e") << ";\n";
   if (restart && back_calc) {
     // an outer band's gap u - v is the intended kick: clamp there, back-calculate in the middle
     c << "    if (s->gamma != 0) {\n"
-      << integrate_lines(E, runtime::AntiWindup::clamping, "s->x1", "inc", "AR", "u_applied", "s->v", "      ")
+      << integrate_lines(E, runtime::AntiWindup::clamping, "s->x1", "inc", "s->k.ar", "u_applied", "s->v", "      ")
       << "    } else {\n"
-      << integrate_lines(E, p.anti_windup, "s->x1", "inc", "AR", "u_applied", "s->v", "      ") << "    }\n";
+      << integrate_lines(E, p.anti_windup, "s->x1", "inc", "s->k.ar", "u_applied", "s->v", "      ") << "    }\n";
   } else {
-    c << integrate_lines(E, p.anti_windup, "s->x1", "inc", "AR", "u_applied", "s->v", "    ");
+    c << integrate_lines(E, p.anti_windup, "s->x1", "inc", "s->k.ar", "u_applied", "s->v", "    ");
   }
-  c << "    s->x2 = " << E.add("s->x2", E.mul("B2", "s->sy")) << ";\n";
-  if (!E.fixed()) c << "    if ((isfinite(s->x1) == 0) || (isfinite(s->x2) == 0)) {\n      s->fault = 1;\n    }\n";
+  c << "    s->x2 = " << E.add("s->x2", E.mul("s->k.b2", "s->sy")) << ";\n";
+  if (fl) c << "    if ((isfinite(s->x1) == 0) || (isfinite(s->x2) == 0)) {\n      s->fault = 1;\n    }\n";
   c << "  }";
-  if (!E.fixed()) c << " else if (s->fault == 0) {\n    s->fault = 1; /* a non-finite applied value */\n  } else {\n"
-                       "    /* faulted: the states hold */\n  }";
+  if (fl) c << " else if (s->fault == 0) {\n    s->fault = 1; /* a non-finite applied value */\n  } else {\n"
+               "    /* faulted: the states hold */\n  }";
   // Q31 tests no finiteness, so without back-calculation the applied value goes unused
-  if (E.fixed() && !back_calc) c << "\n  (void)u_applied;";
-  c << "\n}\n\n" << api.fault("") << "\nint " << name << "_band(const " << api.state() << "* s) {\n  return s->gamma;\n}\n";
-  return {header_text(api, comment, "", fields, decls), api.source(comment, c.str()), {}};
+  if (!fl && !back_calc) c << "\n  (void)u_applied;";
+  c << "\n}\n\n";
+  // retune (runtime check(), retune_coeffs()), set_limits
+  c << "static int check(const " << name << "_coeffs* k) {\n  int ok = 1;\n";
+  for (const char* g : kGains)
+    c << "  if (" << gain_refused(E, std::string("k->") + g) << ") {\n    ok = 0;\n  }\n";
+  c << "  if (" << (fl ? "(isfinite(k->gamma1) == 0) || " : "") << "!(k->gamma1 > " << E.zero() << ")) {\n    ok = 0;\n  }\n"
+    << "  if (" << (fl ? "(isfinite(k->gamma2) == 0) || " : "") << "!(k->gamma2 < " << E.zero() << ")) {\n    ok = 0;\n  }\n"
+    << "  if (!(k->u_min < k->u_max)) {\n    ok = 0;\n  }\n  return ok;\n}\n\n";
+  c << "int " << name << "_retune(" << S << "* s, const " << name << "_coeffs* k) {\n  int done = -1;\n"
+    << "  if (check(k) != 0) {\n    s->x1 = "
+    << E.add("s->x1", E.sub(E.add(E.mul("s->k.k1", "s->e"), E.mul("s->k.k2", "s->sy")),
+                            E.add(E.mul("k->k1", "s->e"), E.mul("k->k2", "s->sy"))))
+    << ";\n    s->k = *k;\n    done = 0;\n  }\n  return done;\n}\n\n";
+  c << "int " << name << "_set_limits(" << S << "* s, " << Ty << " u_min, " << Ty << " u_max) {\n  int done = -1;\n"
+    << "  if (u_min < u_max) {\n    s->k.u_min = u_min;\n    s->k.u_max = u_max;\n    done = 0;\n  }\n  return done;\n}\n\n";
+  c << api.fault("") << "\nint " << name << "_band(const " << S << "* s) {\n  return s->gamma;\n}\n";
+  return {header_text(api, comment, types, fields, decls), api.source(comment, c.str()), {}};
 }
 
 // ---- Smith predictor -----------------------------------------------------------------------
@@ -841,7 +896,9 @@ constexpr int kSmithMaxTaps = 64, kSmithMaxLag = 1023;
 // the applied u; then H on the applied u), r taps (GT, 2DOF only) and e taps (G; on y and
 // negated for the 2DOF predictor) in the runtime's order; update() stores the applied u and
 // the unsaturated v.  Ring capacity: a power of two above the largest lag (index = (head -
-// lag) & mask).
+// lag) & mask).  The tap values live in the state (s->k, NAME_COEFFS the design's), the lags
+// in the code: NAME_retune swaps values (runtime retune(), no state correction), reset_to
+// fills the rings (runtime reset(u0, r0, y0)).
 template <class T>
 CFiles smith_files(const SmithRuntimeParams& sp, const Api& api, const COrigin& origin) {
   using tr = runtime::scalar_traits<T>;
@@ -871,74 +928,133 @@ CFiles smith_files(const SmithRuntimeParams& sp, const Api& api, const COrigin& 
   require(std::make_unique<runtime::Smith<T, kSmithMaxTaps, kSmithMaxLag + 1>>(*rp)->status());
   int cap = 2;
   while (cap <= max_lag) cap *= 2;
-  const Emitter& E = api.E;
-  const std::string Ty = api.Ty, Gt = api.gain_type();
+  Emitter E = api.E;
+  const std::string Ty = api.Ty, Gt = api.gain_type(), S = api.state();
   const std::string& name = api.name;
+  const bool fl = !E.fixed();
   const std::string CAP = std::to_string(cap), MASK = std::to_string(cap - 1);
+  // the full scales are Q31's (runtime::Smith::derive)
+  const double ks = E.fixed() ? sp.y_full_scale / sp.u_full_scale : 1.0;
+  const double us = E.fixed() ? sp.u_full_scale : 1.0;
+  // the non-zero taps in the runtime's order, k[j] of the coefficients; the lags are the code's
+  std::ostringstream sum, tap_notes, shifts;
+  std::vector<std::string> gains;
+  const auto taps = [&](const std::vector<runtime::SmithTap>& v, double sign, double scale, const char* ring,
+                        const char* list) {
+    for (const runtime::SmithTap& t : v) {
+      if (t.coef == 0.0) continue;  // the runtime keeps the non-zero taps only
+      bool ok = true;
+      const auto g = tr::gain_from_double(sign * t.coef * scale, ok);
+      const std::string j = std::to_string(gains.size()), kj = "s->k.k[" + j + "]";
+      if constexpr (std::is_same_v<T, runtime::Q31>) {
+        E.fix_shift(kj, g);
+        shifts << (gains.empty() ? "" : ", ") << 31 - g.shift;
+      }
+      gains.push_back(E.gain(g));
+      tap_notes << "   k[" << j << "]: " << list << " tap " << c_double_literal(t.coef) << " on " << ring << "(k-" << t.lag
+                << ")" << (sign < 0 ? ", negated" : "") << "\n";
+      sum << "    v = " << E.add("v", E.mul(kj, std::string("s->") + ring + "h[(s->head + " + std::to_string(cap - t.lag) +
+                                                ") & " + MASK + "]")) << ";\n";
+    }
+  };
+  const char* xring = two ? "y" : "e";  // the ring under the G taps
+  taps(sp.F, -1.0, 1.0, sp.anti_windup ? "v" : "u", "F");
+  taps(sp.H, 1.0, 1.0, "u", "H");
+  if (two) taps(sp.GT, 1.0, ks, "r", "GT");
+  taps(sp.G, two ? -1.0 : 1.0, ks, xring, "G");
+  if (gains.empty()) {  // no non-zero tap: v = 0; one zero gain keeps the array valid C
+    bool ok = true;
+    gains.push_back(E.gain(tr::gain_from_double(0.0, ok)));
+    shifts << 31;
+  }
+  const std::string NK = std::to_string(gains.size());
+  const T u_min = tr::from_double(sp.u_min / us), u_max = tr::from_double(sp.u_max / us);
+  const std::string api_lines =
+      " * " + name + "_init(&s) starts from rest; " + name + "_reset(&s) and " + name + "_reset_to(&s, u0, r0, y0) (the\n"
+      " * rings hold a loop at rest at r0, y0 with output u0) restart it; " + name + "_retune(&s, &k) swaps in new\n"
+      " * tap values (the lags are those of this code) and " + name + "_set_limits(&s, lo, hi) new limits, with no\n"
+      " * state correction: the rings hold signals, so at rest a law with integral action continues from the\n"
+      " * output (0: done, -1: refused).  The design's coefficients are " + name + "_COEFFS." +
+      (fl ? std::string()
+          : "\n * Q31: every tap's shift is a constant of this code (" + name + "_COEFFS's); " + name + "_retune refuses a\n"
+            " * set in which a non-zero tap has another shift (regenerate for taps of other binades).");
   const std::string comment = comment_block(
       name, noted(origin, "Smith predictor tap form, ring capacity " + CAP + "; anti-windup " +
                               (sp.anti_windup ? "F on the past unsaturated v (Ao = z^d (A R + B S))" : "off (F on u_a)"),
                   sp.u_min, sp.u_max),
       two ? "2DOF Smith predictor, v = -F.vF + H.uH + GT.r - G.y (runtime::Smith)"
           : "Smith predictor, v = -F.vF + H.uH + G.e (runtime::Smith)",
-      E.ctype(), sp.Ts, sp.y_full_scale, sp.u_full_scale, "",
+      E.ctype(), sp.Ts, sp.y_full_scale, sp.u_full_scale, api_lines,
       two ? "the rings yh, rh in units of y_full_scale; uh, vh, v, u in units of u_full_scale."
           : "the ring eh in units of y_full_scale; uh, vh, v, u in units of u_full_scale.");
-  const char* xring = two ? "y" : "e";  // the ring under the G taps
+  const std::string types = "/* the non-zero taps in the runtime's order, v = sum k[j] x(k - lag j), and the limits:\n" +
+                            tap_notes.str() + "*/\ntypedef struct {\n  " + Gt + " k[" + NK + "];\n" +
+                            members(Ty, {"u_min", "u_max"}) + "} " + name + "_coeffs;\n\n";
   const std::string fields =
-      "  " + Ty + " uh[" + CAP + "]; /* applied u, u(k-L) at (head - L) & " + MASK + " */\n  " + Ty + " vh[" + CAP +
+      "  " + name + "_coeffs k; /* the coefficients in force */\n  " + Ty + " uh[" + CAP +
+      "]; /* applied u, u(k-L) at (head - L) & " + MASK + " */\n  " + Ty + " vh[" + CAP +
       "]; /* unsaturated v, likewise */\n  " + Ty +
       (two ? " yh[" + CAP + "]; /* y, y(k-L) likewise */\n  " + Ty + " rh[" + CAP + "]; /* r, r(k-L) likewise */\n"
            : " eh[" + CAP + "]; /* e = r - y, e(k-L) likewise */\n") +
       "  int head;\n  " + Ty + " v;\n  " + Ty + " u;\n  int fault;\n";
-  std::ostringstream c, consts, sum;
-  // the full scales are Q31's (runtime::Smith::derive)
-  const double ks = E.fixed() ? sp.y_full_scale / sp.u_full_scale : 1.0;
-  const double us = E.fixed() ? sp.u_full_scale : 1.0;
-  int j = 0;
-  // the taps at block scope in compute, the one function that uses them (MISRA C:2012 8.9)
-  const auto taps = [&](const std::vector<runtime::SmithTap>& v, double sign, double scale, const char* ring,
-                        const char* list) {
-    for (const runtime::SmithTap& t : v) {
-      if (t.coef == 0.0) continue;  // the runtime keeps the non-zero taps only
-      bool ok = true;
-      std::string k = "K";  // not "K" + ...: gcc 12's -Wrestrict false positive
-      k += std::to_string(j++);
-      consts << "  /* " << list << " tap " << c_double_literal(t.coef) << " on " << ring << "(k-" << t.lag << ")"
-             << (sign < 0 ? ", enters negated" : "") << " */\n"
-             << "  static const " << Gt << " " << k << " = " << E.gain(tr::gain_from_double(sign * t.coef * scale, ok)) << ";\n";
-      sum << "    v = " << E.add("v", E.mul(k, std::string("s->") + ring + "h[(s->head + " + std::to_string(cap - t.lag) +
-                                                   ") & " + MASK + "]")) << ";\n";
-    }
+  const std::string decls = "extern const " + name + "_coeffs " + name + "_COEFFS;\n\n" + basic_decls(api) +
+                            "void " + name + "_reset(" + S + "* s);\n"
+                            "void " + name + "_reset_to(" + S + "* s, " + Ty + " u0, " + Ty + " r0, " + Ty + " y0);\n"
+                            "int " + name + "_retune(" + S + "* s, const " + name + "_coeffs* k);\n"
+                            "int " + name + "_set_limits(" + S + "* s, " + Ty + " u_min, " + Ty + " u_max);\n";
+  std::ostringstream c;
+  c << "const " << name << "_coeffs " << name << "_COEFFS = {\n  {";
+  for (std::size_t i = 0; i < gains.size(); ++i) c << (i ? (i % 6 ? ", " : ",\n   ") : "") << gains[i];
+  c << "},\n  " << E.value(u_min) << ", " << E.value(u_max) << "\n};\n\n";
+  // reset and reset_to (runtime fill()): the rings, the held output
+  const auto fill_rings = [&](const std::string& ua, const std::string& v0, const std::string& x0, const std::string& r0,
+                        const std::string& u) {
+    return "  for (i = 0; i < " + CAP + "; ++i) {\n    s->uh[i] = " + ua + ";\n    s->vh[i] = " + v0 + ";\n    s->" + xring +
+           "h[i] = " + x0 + ";\n" + (two ? "    s->rh[i] = " + r0 + ";\n" : "") + "  }\n  s->head = 0;\n  s->v = " + v0 +
+           ";\n  s->u = " + u + ";\n  s->fault = 0;\n";
   };
-  taps(sp.F, -1.0, 1.0, sp.anti_windup ? "v" : "u", "F");
-  taps(sp.H, 1.0, 1.0, "u", "H");
-  if (two) taps(sp.GT, 1.0, ks, "r", "GT");
-  taps(sp.G, two ? -1.0 : 1.0, ks, xring, "G");
-  const T u_min = tr::from_double(sp.u_min / us), u_max = tr::from_double(sp.u_max / us);
-  c << api.init() << "  static const " << Ty << " U0 = " << E.value(runtime::clamp(T{}, u_min, u_max)) << ";\n"
-    << "  int i;\n  for (i = 0; i < " << CAP << "; ++i) {\n    s->uh[i] = " << E.zero() << ";\n    s->vh[i] = "
-    << E.zero() << ";\n    s->" << xring << "h[i] = " << E.zero() << ";\n" << (two ? "    s->rh[i] = " + E.zero() + ";\n" : "")
-    << "  }\n  s->head = 0;\n  s->v = " << E.zero() << ";\n  s->u = U0;\n  s->fault = 0;\n}\n\n";
+  const std::string z = E.zero();
+  c << "void " << name << "_reset(" << S << "* s) {\n  int i;\n"
+    << fill_rings(z, z, z, z, "clamp_value(" + z + ", s->k.u_min, s->k.u_max)") << "}\n\n";
+  c << "void " << name << "_reset_to(" << S << "* s, " << Ty << " u0, " << Ty << " r0, " << Ty << " y0) {\n  int i;\n"
+    << "  const " << Ty << " ua = clamp_value(u0, s->k.u_min, s->k.u_max);\n"
+    << (two ? "" : "  const " + std::string(Ty) + " e0 = " + E.sub("r0", "y0") + ";\n")
+    << fill_rings("ua", "u0", two ? "y0" : "e0", "r0", "ua") << "}\n\n";
+  c << api.init() << "  s->k = " << name << "_COEFFS;\n  " << name << "_reset(s);\n}\n\n";
   // compute (one exit): a faulted controller holds its output
-  c << api.compute() << consts.str() << "  static const " << Ty << " U_MIN = " << E.value(u_min) << ";\n"
-    << "  static const " << Ty << " U_MAX = " << E.value(u_max) << ";\n  " << Ty << " v;\n  if (s->fault == 0) {\n"
+  c << api.compute() << "  " << Ty << " v;\n  if (s->fault == 0) {\n"
     << (two ? "    s->yh[s->head] = y;\n    s->rh[s->head] = r;\n" : "    s->eh[s->head] = " + E.sub("r", "y") + ";\n")
-    << "    v = " << E.zero() << ";\n" << sum.str();
-  if (!E.fixed())
+    << "    v = " << z << ";\n" << sum.str();
+  if (fl)
     c << "    if ((isnormal(v) == 0) && (isfinite(v) == 0)) {\n      s->fault = 1;\n    } else {\n"
-      << "      if (isnormal(v) == 0) {\n        v = " << E.zero() << "; /* below the normal range */\n      }\n";
-  const std::string in = E.fixed() ? "    " : "      ";
-  c << in << "s->v = v;\n" << in << "s->u = " + E.fn("clamp") + "(v, U_MIN, U_MAX);\n" << (E.fixed() ? "" : "    }\n")
+      << "      if (isnormal(v) == 0) {\n        v = " << z << "; /* below the normal range */\n      }\n";
+  const std::string in = fl ? "      " : "    ";
+  c << in << "s->v = v;\n" << in << "s->u = clamp_value(v, s->k.u_min, s->k.u_max);\n" << (fl ? "    }\n" : "")
     << "  }\n  return s->u;\n}\n\n";
   // update (one exit)
-  c << api.update() << "  if (" << (E.fixed() ? "s->fault == 0" : "(s->fault == 0) && (isfinite(u_applied) != 0)")
+  c << api.update() << "  if (" << (fl ? "(s->fault == 0) && (isfinite(u_applied) != 0)" : "s->fault == 0")
     << ") {\n    s->uh[s->head] = u_applied;\n    s->vh[s->head] = s->v;\n    s->head = (s->head + 1) & " << MASK
     << ";\n  }";
-  if (!E.fixed()) c << " else if (s->fault == 0) {\n    s->fault = 1; /* a non-finite applied value */\n  } else {\n"
-                       "    /* faulted: the states hold */\n  }";
-  c << "\n}\n\n" << api.fault("");
-  return {header_text(api, comment, "", fields, basic_decls(api)), api.source(comment, c.str()), {}};
+  if (fl) c << " else if (s->fault == 0) {\n    s->fault = 1; /* a non-finite applied value */\n  } else {\n"
+               "    /* faulted: the states hold */\n  }";
+  c << "\n}\n\n";
+  // retune (runtime retune(): validated, swapped, the rings untouched), set_limits
+  c << "static int check(const " << name << "_coeffs* k) {\n";
+  if (!fl)  // the shifts of the code, which a retuned set must keep (MISRA 8.9: at block scope)
+    c << "  static const int32_t SH[" << NK << "] = {" << shifts.str() << "};\n";
+  c << "  int ok = 1;\n  int j;\n  for (j = 0; j < " << NK << "; ++j) {\n";
+  if (fl)
+    c << "    if (isfinite(k->k[j]) == 0) {\n      ok = 0;\n    }\n";
+  else  // a zero tap's product is 0 at every shift in [1, 62]
+    c << "    if ((k->k[j].sh < 1) || (k->k[j].sh > 62) || (k->k[j].m == INT32_MIN) ||\n"
+         "        ((k->k[j].m != 0) && (k->k[j].sh != SH[j]))) {\n      ok = 0;\n    }\n";
+  c << "  }\n  if (!(k->u_min < k->u_max)) {\n    ok = 0;\n  }\n  return ok;\n}\n\n";
+  c << "int " << name << "_retune(" << S << "* s, const " << name << "_coeffs* k) {\n  int done = -1;\n"
+    << "  if (check(k) != 0) {\n    s->k = *k;\n    done = 0;\n  }\n  return done;\n}\n\n";
+  c << "int " << name << "_set_limits(" << S << "* s, " << Ty << " u_min, " << Ty << " u_max) {\n  int done = -1;\n"
+    << "  if (u_min < u_max) {\n    s->k.u_min = u_min;\n    s->k.u_max = u_max;\n    done = 0;\n  }\n  return done;\n}\n\n";
+  c << api.fault("");
+  return {header_text(api, comment, types, fields, decls), api.source(comment, c.str()), {}};
 }
 
 // ---- measured deviation of a 2DOF Smith predictor's code from double --------------------

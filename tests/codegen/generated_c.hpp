@@ -10,6 +10,7 @@
 
 #include "common/run_command.hpp"
 #include "twodof/codegen/c_codegen.hpp"
+#include "twodof/runtime/smith.hpp"
 
 namespace twodof::testing {
 
@@ -57,6 +58,19 @@ inline void expect_same_lines(const std::vector<std::string>& c, const std::vect
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c[k] != rt[k] && differ++ < 3) ADD_FAILURE() << "sample " << k << ": C " << c[k] << ", runtime " << rt[k];
   EXPECT_EQ(differ, 0);
+}
+
+/// The runtime's parameters of a SmithRuntimeParams (the same taps, in the same order).
+template <int MaxTaps>
+runtime::SmithParams<MaxTaps> smith_params(const codegen::SmithRuntimeParams& s) {
+  runtime::SmithParams<MaxTaps> p;
+  for (const auto& t : s.F) p.F[p.nF++] = t;
+  for (const auto& t : s.H) p.H[p.nH++] = t;
+  for (const auto& t : s.G) p.G[p.nG++] = t;
+  for (const auto& t : s.GT) p.GT[p.nGT++] = t;
+  p.Ts = s.Ts; p.u_min = s.u_min; p.u_max = s.u_max; p.y_full_scale = s.y_full_scale; p.u_full_scale = s.u_full_scale;
+  p.anti_windup = s.anti_windup;
+  return p;
 }
 
 }  // namespace twodof::testing

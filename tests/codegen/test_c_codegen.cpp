@@ -338,21 +338,9 @@ codegen::SmithRuntimeParams smith_taps_spec() {
   return s;
 }
 
-// The runtime's parameters of a SmithRuntimeParams (the same taps, in the same order).
-SmithParams<32> runtime_params(const codegen::SmithRuntimeParams& s) {
-  SmithParams<32> p;
-  for (const auto& t : s.F) p.F[p.nF++] = t;
-  for (const auto& t : s.H) p.H[p.nH++] = t;
-  for (const auto& t : s.G) p.G[p.nG++] = t;
-  for (const auto& t : s.GT) p.GT[p.nGT++] = t;
-  p.Ts = s.Ts; p.u_min = s.u_min; p.u_max = s.u_max; p.y_full_scale = s.y_full_scale; p.u_full_scale = s.u_full_scale;
-  p.anti_windup = s.anti_windup;
-  return p;
-}
-
 template <class T, int Cap>
 void check_smith(const codegen::SmithRuntimeParams& s, codegen::CType type, const std::vector<Sample>& in) {
-  Smith<T, 32, Cap> C(runtime_params(s));  // another capacity than the generated ring's: the outputs do not depend on it
+  Smith<T, 32, Cap> C(twodof::testing::smith_params<32>(s));  // another capacity than the generated ring's: the outputs do not depend on it
   ASSERT_TRUE(C.status().ok()) << C.status().field;
   const auto f = codegen::generate_c(s, type, "smith", {"test", "none", ""});
   expect_same_lines(run_generated(f, "smith", type, in), run_runtime<Smith<T, 32, Cap>, T>(C, in));
@@ -463,7 +451,7 @@ TEST(CCodegen, Smith2DofFromTheDesign) {
   check_smith<float, 64>(s, codegen::CType::f32, in);
   // the closed loop in double: y_k of A y = z^-(nA - nB + d) B (u + load)
   {
-    Smith<double, 32, 64> C(runtime_params(s));
+    Smith<double, 32, 64> C(twodof::testing::smith_params<32>(s));
     const auto& a = P.A.coeffs();
     const auto& b = P.B.coeffs();
     const int lag = P.A.degree() - P.B.degree() + P.d;

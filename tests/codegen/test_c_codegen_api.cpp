@@ -1,7 +1,8 @@
 // tests/codegen/test_c_codegen_api.cpp -- issue 14 (section 4, generated C) and issue 10 (full
 // scales): the generated API beyond compute/update, sample for sample with the runtime (Pid2:
 // initialised reset, manual mode, retune, set_limits; Rst: the bumpless retune and set_limits);
-// the C compiles clean under gcc and clang with -Wall -Wextra -Wpedantic -Wdouble-promotion
+// the switching PI and the Smith predictor: the initialised reset, the bumpless retune and
+// set_limits, through saturation, sample for sample; the C compiles clean under gcc and clang with -Wall -Wextra -Wpedantic -Wdouble-promotion
 // -Werror; the cppcheck MISRA C:2012 addon finds only the rules docs/runtime.md justifies;
 // numbers are printed in the shortest form that reads back exactly; double and float take
 // physical units whatever the full scales; with FMA available, -ffp-contract=off on both
@@ -62,8 +63,13 @@ std::string coeffs_initializer(const codegen::CFiles& f, const std::string& name
   return f.source.substr(at + key.size(), end - at - key.size());
 }
 
+// Which generated API a driver calls: Pid2's (reset(u0), reset_to, the mode, retune(k)), Rst's
+// (reset(), retune(k, u_a)), or the switching PI's and the Smith predictor's (reset(), reset_to,
+// retune(k)); set_limits for all.
+enum class CApi { pid2, rst, reset_to };
+
 // The driver: the script on stdin-like input, each line "op a b c r y ua use".
-std::string ops_driver(const std::string& name, codegen::CType type, bool pid, const std::string& k2) {
+std::string ops_driver(const std::string& name, codegen::CType type, CApi api, const std::string& k2) {
   const bool q = type == codegen::CType::q31;
   const std::string T = c_type_name(type), N = name;
   const std::string cast = "(" + T + ")";
@@ -77,14 +83,17 @@ std::string ops_driver(const std::string& name, codegen::CType type, bool pid, c
     << "  while (fscanf(in, \"%d " << (q ? "%lld %lld %lld %lld %lld %lld" : "%la %la %la %la %la %la")
     << " %d\", &op, &a, &b, &c, &r, &y, &ua, &use) == 8) {\n"
     << "    switch (op) {\n";
-  if (pid)
-    d << "      case 1: " << N << "_reset_to(&s, " << cast << "a, " << cast << "b, " << cast << "c); break;\n"
-      << "      case 2: " << N << "_set_manual(&s, " << cast << "a); break;\n"
+  if (api != CApi::rst) d << "      case 1: " << N << "_reset_to(&s, " << cast << "a, " << cast << "b, " << cast << "c); break;\n";
+  if (api == CApi::pid2)
+    d << "      case 2: " << N << "_set_manual(&s, " << cast << "a); break;\n"
       << "      case 3: " << N << "_set_auto(&s); break;\n"
       << "      case 4: st = " << N << "_retune(&s, &K2); break;\n"
       << "      case 6: " << N << "_reset(&s, " << cast << "a); break;\n";
-  else
+  else if (api == CApi::rst)
     d << "      case 4: st = " << N << "_retune(&s, &K2, " << cast << "a); break;\n"
+      << "      case 6: " << N << "_reset(&s); break;\n";
+  else
+    d << "      case 4: st = " << N << "_retune(&s, &K2); break;\n"
       << "      case 6: " << N << "_reset(&s); break;\n";
   d << "      case 5: st = " << N << "_set_limits(&s, " << cast << "a, " << cast << "b); break;\n"
     << "      default: break;\n    }\n"
@@ -115,7 +124,7 @@ std::string ops_input(const std::vector<Step>& steps, codegen::CType type) {
 
 // A script over the whole API: random inputs inside +-0.4 (every full scale), the calls at
 // fixed samples, and (floating point) a NaN near the end.
-std::vector<Step> script(bool pid, bool with_nan) {
+std::vector<Step> script(CApi api, bool with_nan) {
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> uni(-0.4, 0.4);
   std::vector<Step> s(3000);
@@ -128,7 +137,7 @@ std::vector<Step> script(bool pid, bool with_nan) {
   const auto at = [&](int k, int op, double a = 0.0, double b = 0.0, double c = 0.0) {
     s[k].op = op; s[k].a = a; s[k].b = b; s[k].c = c;
   };
-  if (pid) {
+  if (api == CApi::pid2) {
     at(300, 1, 0.3, 0.25, 0.2);   // reset_to
     at(600, 2, 0.2);              // manual
     at(700, 4);                   // retune in manual
@@ -139,6 +148,14 @@ std::vector<Step> script(bool pid, bool with_nan) {
     at(2000, 6, 0.15);            // reset(u0)
     at(2300, 2, 0.9);             // manual beyond the limits: clamped
     at(2500, 3);
+  } else if (api == CApi::reset_to) {
+    at(300, 1, 0.3, 0.25, 0.2);   // reset_to
+    at(600, 4);                   // retune
+    at(1500, 5, -0.35, 0.37);     // new limits
+    at(1700, 5, 0.1, 0.1);        // refused
+    at(2000, 6);                  // reset
+    at(2300, 1, -0.9, 0.1, 0.12); // reset_to beyond the limits: the output clamped
+    at(2400, 4);                  // the same set again
   } else {
     at(600, 4, 0.1);              // retune, u_a given
     at(1500, 5, -0.35, 0.37);
@@ -220,15 +237,20 @@ Pid2Params pid_retuned_same_shifts() {
   return q;
 }
 
+// Two lists of Q31 gains in the same binades (a zero gain fits any).
+bool same_shifts(const std::vector<Q31Gain>& a, const std::vector<Q31Gain>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    if (a[i].shift != b[i].shift && a[i].mant != 0 && b[i].mant != 0) return false;
+  return true;
+}
+
 bool same_q31_shifts(const Pid2Params& p, const Pid2Params& q) {
   Pid2Coeffs<Q31> a, b;
   EXPECT_TRUE(derive<Q31>(p, a).ok());
   EXPECT_TRUE(derive<Q31>(q, b).ok());
-  const Q31Gain ga[] = {a.c0, a.c1, a.c1s, a.ad, a.gr, a.gy, a.bi, a.ar, a.wr, a.wy};
-  const Q31Gain gb[] = {b.c0, b.c1, b.c1s, b.ad, b.gr, b.gy, b.bi, b.ar, b.wr, b.wy};
-  for (int i = 0; i < 10; ++i)
-    if (ga[i].shift != gb[i].shift && ga[i].mant != 0 && gb[i].mant != 0) return false;
-  return true;
+  return same_shifts({a.c0, a.c1, a.c1s, a.ad, a.gr, a.gy, a.bi, a.ar, a.wr, a.wy},
+                     {b.c0, b.c1, b.c1s, b.ad, b.gr, b.gy, b.bi, b.ar, b.wr, b.wy});
 }
 
 template <class T>
@@ -240,8 +262,8 @@ void check_pid_api(Pid2Params p, codegen::CType type, Pid2Params q = pid_retuned
   }
   const auto f = codegen::generate_c(p, type, "pid", {"test", "none", ""});
   const auto f2 = codegen::generate_c(q, type, "pid", {"test", "none", ""});
-  const std::vector<Step> steps = script(true, type != codegen::CType::q31);
-  const auto c = compile_and_run_c({{"pid", f}}, ops_driver("pid", type, true, coeffs_initializer(f2, "pid")),
+  const std::vector<Step> steps = script(CApi::pid2, type != codegen::CType::q31);
+  const auto c = compile_and_run_c({{"pid", f}}, ops_driver("pid", type, CApi::pid2, coeffs_initializer(f2, "pid")),
                                    ops_input(steps, type), "-std=c99 -O2 -Wall -Wextra -pedantic -Werror");
   expect_same_lines(c, pid_runtime<T>(p, q, steps, refused));
 }
@@ -271,10 +293,140 @@ void check_rst_api(codegen::CType type, RstForm form = RstForm::coefficient, dou
   p.form = q.form = form;
   const auto f = codegen::generate_c(runtime_params_of(p), type, "rst3", {"test", "none", ""});
   const auto f2 = codegen::generate_c(runtime_params_of(q), type, "rst3", {"test", "none", ""});
-  const std::vector<Step> steps = script(false, type != codegen::CType::q31);
-  const auto c = compile_and_run_c({{"rst3", f}}, ops_driver("rst3", type, false, coeffs_initializer(f2, "rst3")),
+  const std::vector<Step> steps = script(CApi::rst, type != codegen::CType::q31);
+  const auto c = compile_and_run_c({{"rst3", f}}, ops_driver("rst3", type, CApi::rst, coeffs_initializer(f2, "rst3")),
                                    ops_input(steps, type), "-std=c99 -O2 -Wall -Wextra -pedantic -Werror");
   expect_same_lines(c, rst_runtime<T, 3>(p, q, steps, refused));
+}
+
+// The runtime's run of a script over the API of the switching PI and the Smith predictor
+// (reset_to, retune(k2), set_limits, reset); refused: the generated C refuses the retune (a Q31
+// set of other shifts), so the runtime is not retuned.  saturated counts the samples whose
+// output is at a limit in force [lo, hi] (the premise: the script saturates).
+template <class T, class C, class K>
+std::vector<std::string> reset_to_runtime(C& ctl, const K& k2, const std::vector<Step>& steps, T lo, T hi,
+                                          bool refused, int& saturated) {
+  std::vector<std::string> out;
+  int st = 0;
+  saturated = 0;
+  for (const Step& s : steps) {
+    switch (s.op) {
+      case 1: ctl.reset(from_d<T>(s.a), from_d<T>(s.b), from_d<T>(s.c)); break;
+      case 4: st = !refused && ctl.retune(k2).ok() ? 0 : -1; break;
+      case 5:
+        st = ctl.set_limits(from_d<T>(s.a), from_d<T>(s.b)).ok() ? 0 : -1;
+        if (st == 0) { lo = from_d<T>(s.a); hi = from_d<T>(s.b); }
+        break;
+      case 6: ctl.reset(); break;
+      default: break;
+    }
+    const T u = ctl.compute(from_d<T>(s.r), from_d<T>(s.y));
+    saturated += (u == lo || u == hi) ? 1 : 0;
+    ctl.update(s.use ? u : from_d<T>(s.ua));
+    out.push_back(format_u(u) + " " + (ctl.fault() ? "1" : "0") + " " + std::to_string(st));
+  }
+  return out;
+}
+
+// The generated C (f, retuned to f2's NAME_COEFFS) under the script: its output lines.
+std::vector<std::string> reset_to_c(const codegen::CFiles& f, const codegen::CFiles& f2, const std::string& name,
+                                    codegen::CType type, const std::vector<Step>& steps) {
+  return compile_and_run_c({{name, f}}, ops_driver(name, type, CApi::reset_to, coeffs_initializer(f2, name)),
+                           ops_input(steps, type), "-std=c99 -O2 -Wall -Wextra -pedantic -Werror");
+}
+
+SwitchingPiParams spi_params() {
+  SwitchingPiParams p;
+  p.delta = 1.1; p.mu = 3.0; p.delta1 = 0.9; p.mu1 = 2.0; p.gamma1 = 0.3; p.gamma2 = -0.25; p.Ts = 0.01;
+  p.u_min = -0.8; p.u_max = 0.85;
+  return p;
+}
+
+// Retuned: gains and bands moved by a few per cent (every Q31 gain in its binade), or (other
+// shifts) G1's proportional gain doubled, which the generated Q31 code refuses.
+SwitchingPiParams spi_retuned(bool other_shifts) {
+  SwitchingPiParams q = spi_params();
+  q.delta = other_shifts ? 2.5 : 1.15; q.mu = 2.9; q.delta1 = 0.92; q.mu1 = 2.1; q.gamma1 = 0.32; q.gamma2 = -0.27;
+  return q;
+}
+
+const char* anti_windup_label(AntiWindup a) {
+  return a == AntiWindup::back_calculation ? "back-calculation" : (a == AntiWindup::clamping ? "clamping" : "none");
+}
+
+template <class T>
+void check_spi_api(SwitchingPiParams p, codegen::CType type, bool other_shifts = false) {
+  SwitchingPiParams q = spi_retuned(other_shifts);
+  q.band_switch = p.band_switch; q.anti_windup = p.anti_windup;
+  const bool refused = type == codegen::CType::q31 && other_shifts;
+  if (type == codegen::CType::q31) {
+    SwitchingPiCoeffs<Q31> a, b;
+    ASSERT_TRUE(derive<Q31>(p, a).ok());
+    ASSERT_TRUE(derive<Q31>(q, b).ok());
+    EXPECT_EQ(same_shifts({a.k1, a.b1, a.k2, a.b2, a.ar}, {b.k1, b.b1, b.k2, b.b2, b.ar}), !refused);  // the premise
+  }
+  const auto f = codegen::generate_c(p, type, "spi", {"test", "none", ""});
+  const auto f2 = codegen::generate_c(q, type, "spi", {"test", "none", ""});
+  const std::vector<Step> steps = script(CApi::reset_to, type != codegen::CType::q31);
+  SwitchingPi<T> C(p);
+  SwitchingPiCoeffs<T> k2;
+  ASSERT_TRUE(derive<T>(q, k2).ok());
+  int saturated = 0;
+  const auto rt = reset_to_runtime<T>(C, k2, steps, C.coeffs().u_min, C.coeffs().u_max, refused, saturated);
+  EXPECT_GT(saturated, 100) << "the script should saturate the loop";
+  std::printf("switching PI %s: %d of %zu samples at a limit\n", codegen::to_string(type), saturated, steps.size());
+  expect_same_lines(reset_to_c(f, f2, "spi", type, steps), rt);
+}
+
+// The 2DOF Smith predictor of every_generated_file (plant 0.5/(z - 0.5), d = 2, Ts = 0.1), or
+// its taps as a 1DOF predictor on e (no r taps); with or without the anti-windup.
+codegen::SmithRuntimeParams smith_spec(bool two_dof, bool anti_windup) {
+  const twodof::SmithPredictor P = twodof::smith_predictor({1.0, -0.5}, {0.5}, {2.0, -2.0}, {4.0, -2.0}, 2, 0.1, {3.0, -1.0});
+  codegen::SmithRuntimeParams s = codegen::smith_runtime_params(P);
+  if (!two_dof) s.GT.clear();
+  s.anti_windup = anti_windup;
+  s.u_min = -0.8; s.u_max = 0.85;
+  return s;
+}
+
+// The non-zero taps' Q31 gains in the runtime's order (runtime::Smith::derive's scaling).
+std::vector<Q31Gain> smith_q31_gains(const codegen::SmithRuntimeParams& s) {
+  const double ks = s.y_full_scale / s.u_full_scale;
+  std::vector<Q31Gain> g;
+  bool ok = true;
+  const auto add = [&](const std::vector<SmithTap>& v, double k) {
+    for (const SmithTap& t : v)
+      if (t.coef != 0.0) g.push_back(scalar_traits<Q31>::gain_from_double(k * t.coef, ok));
+  };
+  add(s.F, -1.0); add(s.H, 1.0); add(s.GT, ks); add(s.G, s.GT.empty() ? ks : -ks);
+  EXPECT_TRUE(ok);
+  return g;
+}
+
+// scale: the G and GT taps of the retuned set (the same lags); Q31 keeps every shift at 1.02
+// and refuses 1.6's.
+template <class T>
+void check_smith_api(codegen::SmithRuntimeParams p, codegen::CType type, double scale, bool refused = false) {
+  const bool q = type == codegen::CType::q31;
+  if (q) {  // every term of v inside u_full_scale (docs/runtime.md rule 4)
+    p.u_full_scale = 8.0; p.u_min *= 8.0; p.u_max *= 8.0;
+  }
+  codegen::SmithRuntimeParams r = p;
+  for (SmithTap& t : r.G) t.coef *= scale;
+  for (SmithTap& t : r.GT) t.coef *= scale;
+  if (q) EXPECT_EQ(same_shifts(smith_q31_gains(p), smith_q31_gains(r)), !refused);  // the premise
+  const auto f = codegen::generate_c(p, type, "smith", {"test", "none", ""});
+  const auto f2 = codegen::generate_c(r, type, "smith", {"test", "none", ""});
+  const std::vector<Step> steps = script(CApi::reset_to, !q);
+  Smith<T, 16, 64> C(twodof::testing::smith_params<16>(p));
+  ASSERT_TRUE(C.status().ok());
+  const double us = q ? p.u_full_scale : 1.0;
+  int saturated = 0;
+  const auto rt = reset_to_runtime<T>(C, twodof::testing::smith_params<16>(r), steps, from_d<T>(p.u_min / us),
+                                      from_d<T>(p.u_max / us), refused, saturated);
+  EXPECT_GT(saturated, 100) << "the script should saturate the loop";
+  std::printf("Smith %s: %d of %zu samples at a limit\n", codegen::to_string(type), saturated, steps.size());
+  expect_same_lines(reset_to_c(f, f2, "smith", type, steps), rt);
 }
 
 // Every kind of generated file, in every type (name: kind_type).
@@ -340,6 +492,47 @@ TEST(CCodegenApi, RstRetuneAndLimitsIdenticalToRuntime) {
 }
 TEST(CCodegenApi, RstQ31RetuneToOtherShiftsIsRefused) {
   check_rst_api<Q31>(codegen::CType::q31, RstForm::coefficient, 1.2, true);
+}
+
+// Issue 14: the generated switching PI had init, compute and update only.  Now reset, the
+// initialised reset, the bumpless retune and set_limits, each the runtime's: both band-switch
+// rules and every anti-windup mode, through saturation, a limit change, two retunes and two
+// initialised resets (one beyond the limits), sample for sample (float bit for bit, Q31 exactly).
+void check_spi_every_type(BandSwitch b) {
+  for (AntiWindup a : {AntiWindup::back_calculation, AntiWindup::clamping, AntiWindup::none}) {
+    SCOPED_TRACE(anti_windup_label(a));
+    SwitchingPiParams p = spi_params();
+    p.band_switch = b; p.anti_windup = a;
+    check_spi_api<double>(p, codegen::CType::f64);
+    check_spi_api<float>(p, codegen::CType::f32);
+    check_spi_api<Q31>(p, codegen::CType::q31);
+  }
+}
+TEST(CCodegenApi, SwitchingPiRestartEveryCallIdenticalToRuntime) { check_spi_every_type(BandSwitch::restart); }
+TEST(CCodegenApi, SwitchingPiBumplessEveryCallIdenticalToRuntime) { check_spi_every_type(BandSwitch::bumpless); }
+// The generated Q31 code has each gain's shift as a constant: a retune to gains of other
+// binades is refused (-1) and changes nothing (float and double take it).
+TEST(CCodegenApi, SwitchingPiQ31RetuneToOtherShiftsIsRefused) {
+  check_spi_api<Q31>(spi_params(), codegen::CType::q31, true);
+  check_spi_api<float>(spi_params(), codegen::CType::f32, true);
+}
+
+// Issue 14: the generated Smith predictor had init, compute and update only, its taps static
+// constants of compute().  Now the taps live in the state (NAME_COEFFS), with reset, the
+// initialised reset, retune and set_limits, each the runtime's: 1DOF and 2DOF, with and without
+// the anti-windup, through saturation, a limit change, two retunes and two initialised resets,
+// sample for sample (float bit for bit, Q31 exactly).
+TEST(CCodegenApi, SmithEveryCallIdenticalToRuntime) {
+  for (bool two : {false, true})
+    for (bool aw : {true, false}) {
+      SCOPED_TRACE(std::string(two ? "2DOF" : "1DOF") + (aw ? " anti-windup" : " no anti-windup"));
+      check_smith_api<double>(smith_spec(two, aw), codegen::CType::f64, 1.2);
+      check_smith_api<float>(smith_spec(two, aw), codegen::CType::f32, 1.2);
+      check_smith_api<Q31>(smith_spec(two, aw), codegen::CType::q31, 1.02);
+    }
+}
+TEST(CCodegenApi, SmithQ31RetuneToOtherShiftsIsRefused) {
+  check_smith_api<Q31>(smith_spec(true, true), codegen::CType::q31, 1.6, true);
 }
 
 // The generated files written into dir; their .c paths, space-separated.
@@ -486,7 +679,7 @@ TEST(CCodegenApi, FmaContractionOffKeepsRuntimeAndCEqual) {
   const Pid2Params p = pid_params();
   const codegen::CFiles f = codegen::generate_c(p, codegen::CType::f32, "pid", {});
   // the same inputs for both programs: the C driver of the script, and a C++ driver of the runtime
-  const std::vector<Step> steps = script(false, false);
+  const std::vector<Step> steps = script(CApi::rst, false);
   const std::string input = ops_input(steps, codegen::CType::f32);
   const std::string c_driver =
       "#include <stdio.h>\n#include \"pid.h\"\nint main(int argc, char** argv) {\n  FILE* in; FILE* out; pid_state s;\n"

@@ -8,7 +8,8 @@ template <class T> int run() {
   Pid2Params p; p.Kp = 1; p.Ki = 2; p.Kd = 0.1; p.Tf = 0.01; p.Ts = 0.001; p.u_min=-1; p.u_max=1;
   p.u_full_scale = 32;  // Q31 headroom rule: (|wr| + |wy|) y_full_scale = bd (c + 1) = 19 (c = 1)
   Pid2<T> a(p); a.update(a.compute(T{}, T{}));
-  // the target's API (issue 14): from host-computed coefficients, initialised reset, limits, mode
+  // the target's API (issue 14): from host-computed coefficients, initialised reset, limits, mode,
+  // retune and the shadow set
   Pid2<T> h(a.coeffs()); h.reset(T{}, T{}, T{}); h.set_manual(T{}); h.set_auto();
   h.update(h.compute(T{}, T{})); (void)h.set_limits(h.coeffs().u_min, h.coeffs().u_max);
   RstParams<3> q; q.R[0]=1; q.S[3]=1; q.T[3]=1; q.Ts=1;
@@ -17,8 +18,12 @@ template <class T> int run() {
   (void)rh.stage(ra.coeffs()); (void)rh.apply_staged();
   SwitchingPiParams sp; sp.gamma1 = 0.1; sp.gamma2 = -0.1; sp.Ts = 1e-4; sp.delta = 0.1; sp.mu = 1;
   SwitchingPi<T> s(sp); s.update(s.compute(T{}, T{}));
+  SwitchingPi<T> sh(s.coeffs()); sh.reset(T{}, T{}, T{}); (void)sh.retune(s.coeffs());
+  (void)sh.stage(s.coeffs()); (void)sh.apply_staged(); sh.update(sh.compute(T{}, T{}));
   SmithParams<6> mp; mp.Ts = 0.6; mp.nG = 1; mp.G[0] = {0, 1.0};
   Smith<T, 6, 16> m(mp); m.update(m.compute(T{}, T{}));
-  return a.fault() + h.fault() + ra.fault() + rh.fault() + s.fault() + m.fault();
+  m.reset(T{}, T{}, T{}); (void)m.retune(mp); (void)m.stage(mp); (void)m.apply_staged();
+  m.update(m.compute(T{}, T{}));
+  return a.fault() + h.fault() + ra.fault() + rh.fault() + s.fault() + sh.fault() + m.fault();
 }
 int main() { return run<double>() + run<float>() + run<Q31>(); }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <random>
@@ -111,4 +112,85 @@ TEST(RuntimeSmith, ValidationAndGuards) {
   EXPECT_FALSE(C.fault());
   Smith<Q31, 6, 16> Q(p);  // the G taps (up to 68.5) fit a Q31Gain
   EXPECT_TRUE(Q.status().ok());
+}
+
+namespace {
+// The hand-derived predictor above (plant 0.5/(z - 0.5), d = 10, inner PI with integral action:
+// 1 + sum F = sum H = 0.25), closed around that plant started at rest at y = 1 with u = 1 (the
+// dead-time line full of 1); the outputs of n samples with reference 1.
+std::vector<double> run_from_rest(Smith<double, 4, 16>& C, int n) {
+  const int d = 10;
+  std::deque<double> line(d, 1.0);
+  double y = 1.0;
+  std::vector<double> us;
+  for (int k = 0; k < n; ++k) {
+    const double u = C.compute(1.0, y);
+    C.update(u);
+    us.push_back(u);
+    line.push_back(u);
+    y = 0.5 * y + 0.5 * line.front();
+    line.pop_front();
+  }
+  return us;
+}
+SmithParams<4> pi_predictor() {
+  SmithParams<4> p;
+  p.F[0] = {1, -1.0}; p.F[1] = {2, 0.25};
+  p.H[0] = {11, 0.5}; p.H[1] = {12, -0.25};
+  p.G[0] = {0, 1.0}; p.G[1] = {1, -1.0}; p.G[2] = {2, 0.25};
+  p.nF = 2; p.nH = 2; p.nG = 3; p.Ts = 1.0;
+  return p;
+}
+}  // namespace
+
+// Issue 14: the initialised reset.  reset() leaves empty rings, so a predictor started on a
+// plant at rest at y = 1 (u = 1) first pulls u away (the model's history says u was 0);
+// reset(u0, r0, y0) fills the rings with that rest, and the loop stays there.
+TEST(RuntimeSmith, ResetToStartsALoopAtRest) {
+  Smith<double, 4, 16> C(pi_predictor());
+  ASSERT_TRUE(C.status().ok());
+  C.reset();
+  double kick = 0.0;
+  for (double u : run_from_rest(C, 40)) kick = std::fmax(kick, std::fabs(u - 1.0));
+  C.reset(1.0, 1.0, 1.0);
+  EXPECT_EQ(C.last_output(), 1.0);
+  double dev = 0.0;
+  for (double u : run_from_rest(C, 40)) dev = std::fmax(dev, std::fabs(u - 1.0));
+  std::printf("start on a loop at rest (u = y = 1): reset() moves u by %.3g, reset(1, 1, 1) by %.3g\n", kick, dev);
+  EXPECT_GT(kick, 0.1);
+  EXPECT_LE(dev, 1e-12);
+  // with limits below u0 the rings hold the applied (clamped) u, the v ring u0
+  SmithParams<4> p = pi_predictor();
+  p.u_max = 0.5;
+  Smith<double, 4, 16> L(p);
+  L.reset(1.0, 1.0, 1.0);
+  EXPECT_EQ(L.last_output(), 0.5);
+}
+
+// Issue 14: retune and the shadow set.  At rest the rings hold signals, so a new law with
+// integral action (G x 1.2, the F and H of the same inner loop) continues from the output: no
+// correction is needed (runtime::Rst's partial sums needed one, test_rst.cpp).  Invalid taps
+// are refused and change nothing.
+TEST(RuntimeSmith, RetuneAtRestIsBumpless) {
+  Smith<double, 4, 16> C(pi_predictor());
+  run_from_rest(C, 5);
+  C.reset(1.0, 1.0, 1.0);
+  run_from_rest(C, 30);
+  SmithParams<4> q = pi_predictor();
+  for (int i = 0; i < q.nG; ++i) q.G[i].coef *= 1.2;
+  Smith<double, 4, 16> D = C;
+  ASSERT_TRUE(C.retune(q).ok());
+  ASSERT_TRUE(D.stage(q).ok());
+  EXPECT_STREQ(D.stage(q).field, "stage");  // a second set before the swap
+  EXPECT_TRUE(D.apply_staged());
+  EXPECT_FALSE(D.apply_staged());
+  const std::vector<double> a = run_from_rest(C, 40), b = run_from_rest(D, 40);
+  for (int k = 0; k < 40; ++k) {
+    EXPECT_NEAR(a[k], 1.0, 1e-12) << k;
+    EXPECT_EQ(a[k], b[k]) << k;
+  }
+  SmithParams<4> bad = q;
+  bad.G[0].lag = 16;  // beyond the ring
+  EXPECT_STREQ(C.retune(bad).field, "G");
+  EXPECT_EQ(run_from_rest(C, 1)[0], run_from_rest(D, 1)[0]);  // the refused set changed nothing
 }

@@ -213,3 +213,58 @@ TEST(RuntimeSwitchingPi, SetLimitsAtRunTime) {
   // towards rest the law takes over again within the new limits
   for (int k = 0; k < 100; ++k) { u = C.compute(0.0, 0.0); EXPECT_LE(std::fabs(u), 2.0); C.update(u); }
 }
+
+// Issue 14: retune and the shadow set are bumpless, as Pid2's.  After 300 samples at e = 3 rpm
+// (the middle band, G1's integral grown) a retune to other gains gives, at the same inputs, the
+// output the old law gives (a copy kept untuned) -- the new direct gains alone would jump it by
+// (delta' - delta) e; an invalid set is refused and changes nothing.
+TEST(RuntimeSwitchingPi, RetuneIsBumpless) {
+  const SwitchingPiParams p = params();
+  SwitchingPi<double> C(p);
+  for (int k = 0; k < 300; ++k) C.update(C.compute(1003.0, 1000.0));
+  SwitchingPi<double> old = C, D = C;
+  SwitchingPiParams q = p;
+  q.delta = 1.6; q.mu = 35.0; q.delta1 = 0.5; q.mu1 = 8.0;
+  ASSERT_TRUE(C.retune(q).ok());
+  ASSERT_TRUE(D.stage(q).ok());
+  EXPECT_STREQ(D.stage(q).field, "stage");
+  EXPECT_TRUE(D.apply_staged());
+  const double jump = std::fabs((C.coeffs().k1 - old.coeffs().k1) * 3.0);
+  const double u_old = old.compute(1003.0, 1000.0), u_new = C.compute(1003.0, 1000.0);
+  std::printf("retune at e = 3: output %.6g -> %.6g (the new direct gain alone: a jump of %.3g)\n", u_old, u_new, jump);
+  EXPECT_GT(jump, 1.0);
+  EXPECT_NEAR(u_new, u_old, 1e-12 * std::fabs(u_old));
+  EXPECT_EQ(D.compute(1003.0, 1000.0), u_new);
+  SwitchingPiParams bad = q;
+  bad.gamma1 = -1.0;
+  EXPECT_STREQ(C.retune(bad).field, "gamma1");
+  SwitchingPiCoeffs<double> kb = C.coeffs();
+  kb.u_min = kb.u_max;
+  EXPECT_STREQ(C.retune(kb).field, "u_max");
+  EXPECT_EQ(C.compute(1003.0, 1000.0), D.compute(1003.0, 1000.0));
+}
+
+// Issue 14: the initialised reset.  reset(u0, r0, y0) makes compute(r0, y0) return u0, in the
+// middle band and in both outer ones (where G2's term delta1 gamma y is some 300 A), for both
+// band-switch rules, in double (and Q31 in the middle band); the first sample makes no band-switch shift.
+TEST(RuntimeSwitchingPi, ResetToStartsAtRest) {
+  for (BandSwitch b : {BandSwitch::restart, BandSwitch::bumpless}) {
+    SwitchingPiParams p = params();
+    p.band_switch = b;
+    SwitchingPi<double> C(p);
+    for (double e0 : {3.0, 50.0, -50.0}) {
+      C.reset(0.7, 1000.0 + e0, 1000.0);
+      EXPECT_EQ(C.last_output(), 0.7);
+      EXPECT_NEAR(C.compute(1000.0 + e0, 1000.0), 0.7, 1e-12) << e0;
+    }
+    p.u_min = -4.0; p.u_max = 4.0; p.y_full_scale = 4000.0; p.u_full_scale = 10.0;
+    SwitchingPi<Q31> Q(p);
+    ASSERT_TRUE(Q.status().ok());
+    for (double e0 : {3.0, -3.0}) {  // (an outer band's G2 term, 300 A, is beyond any Q31 full scale of u)
+      Q.reset(Q31::from_double(0.07), Q31::from_double((1000.0 + e0) / 4000.0), Q31::from_double(0.25));
+      EXPECT_NEAR(Q.compute(Q31::from_double((1000.0 + e0) / 4000.0), Q31::from_double(0.25)).to_double(), 0.07, 1e-8) << e0;
+    }
+    C.reset(5.0, 1000.0, 1000.0);  // beyond no limit: u0 itself
+    EXPECT_EQ(C.last_output(), 5.0);
+  }
+}

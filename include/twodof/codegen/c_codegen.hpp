@@ -17,7 +17,8 @@
 //   int  NAME_set_limits(s, u_min, u_max)                    set_limits(), bumpless (0 / -1)
 //   void NAME_set_manual(s, u), NAME_set_auto(s); int NAME_manual(s)    the mode
 // Rst also: NAME_reset(s), NAME_retune(s, k, u_applied) (= stage(k) + apply_staged(u_applied)),
-// NAME_set_limits(s, u_min, u_max).  Switching PI also: int NAME_band(s) (gamma()).
+// NAME_set_limits(s, u_min, u_max).  Switching PI also: int NAME_band(s) (gamma()), NAME_reset(s),
+// NAME_reset_to(s, u0, r0, y0), NAME_retune(s, k) (bumpless, as Pid2's), NAME_set_limits.
 // Controllers: Pid2 (runtime::Pid2), RST of any order up to 16 (runtime::Rst), the switching
 // PI of 004 (runtime::SwitchingPi, both band-switch rules) and the Smith predictor in tap form,
 // 1DOF on e or 2DOF with r taps (runtime::Smith: its ring buffers get the smallest power-of-two

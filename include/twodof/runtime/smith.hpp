@@ -27,9 +27,19 @@
 // Guards and scaling as runtime/pid2.hpp (double and float in physical units; the full scales
 // are Q31's); a v below the normal range is flushed to 0 (as runtime/rst.hpp), so that the
 // inner loop's decay to rest ends at 0, not in the subnormal range.
+// Start and parameter changes (issue 14): reset(u0, r0, y0) fills the rings with the history of
+// a loop at rest at (r0, y0) with output u0 (v = u0, applied u = u0 clamped), so the model's
+// delayed output starts where the plant is.  retune(p) and the shadow set (stage() +
+// apply_staged()) swap in new taps and limits with no state correction: the rings hold signals
+// (u, v, e or y, r), not sums of the old coefficients, so the new law reads the true history;
+// at rest its first output is the new law's rest output there -- the old output when the new
+// law keeps integral action (1 + sum F = sum H, and for the 2DOF predictor sum GT = sum G at
+// r = y) -- which is what runtime::Rst's corrected apply_staged() gives at rest too (the
+// equivalent RST, control/smith.hpp: R' = z^d P - B S, R'(1) = 1 + sum F - sum H).
 #include <cmath>
 
 #include "twodof/runtime/fixed_point.hpp"
+#include "twodof/runtime/shadow_set.hpp"
 #include "twodof/runtime/status.hpp"
 
 namespace twodof::runtime {
@@ -63,29 +73,29 @@ class Smith {
   explicit Smith(const SmithParams<MaxTaps>& p = SmithParams<MaxTaps>{}) { configure(p); }
 
   Status configure(const SmithParams<MaxTaps>& p) {
-    status_ = derive(p);
+    status_ = derive(p, c_);
     reset();
     return status_;
   }
 
   T compute(T r, T y) {
     if (fault_) return u_;
-    if (two_dof_) {  // x_k = y_k, r_k at the head; lag L is at head - L
+    if (c_.two_dof) {  // x_k = y_k, r_k at the head; lag L is at head - L
       xh_[head_] = y;
       rh_[head_] = r;
     } else {
       xh_[head_] = r - y;  // e_k
     }
     T v = T{};
-    for (int i = 0; i < nu_; ++i) v = v + ku_[i] * (fv_[i] ? vh_ : uh_)[index(lu_[i])];
-    for (int i = 0; i < nr_; ++i) v = v + kr_[i] * rh_[index(lr_[i])];
-    for (int i = 0; i < nx_; ++i) v = v + kx_[i] * xh_[index(lx_[i])];
+    for (int i = 0; i < c_.nu; ++i) v = v + c_.ku[i] * (c_.fv[i] ? vh_ : uh_)[index(c_.lu[i])];
+    for (int i = 0; i < c_.nr; ++i) v = v + c_.kr[i] * rh_[index(c_.lr[i])];
+    for (int i = 0; i < c_.nx; ++i) v = v + c_.kx[i] * xh_[index(c_.lx[i])];
     if (!traits::is_normal(v)) {  // as runtime/rst.hpp: a fault, or a v to flush to 0
       if (!traits::is_finite(v)) { fault_ = true; return u_; }
       v = T{};
     }
     v_ = v;
-    u_ = clamp(v, u_min_, u_max_);
+    u_ = clamp(v, c_.u_min, c_.u_max);
     return u_;
   }
 
@@ -97,13 +107,32 @@ class Smith {
     head_ = head_ + 1 == Capacity ? 0 : head_ + 1;
   }
 
-  void reset() {
-    for (int i = 0; i < Capacity; ++i) { uh_[i] = T{}; vh_[i] = T{}; xh_[i] = T{}; rh_[i] = T{}; }
-    v_ = T{};
-    head_ = 0;
-    fault_ = !status_.ok();
-    u_ = status_.ok() ? clamp(T{}, u_min_, u_max_) : T{};
+  void reset() { fill(T{}, T{}, T{}, T{}, T{}); }
+  /// Initialised reset: the rings hold the history of a loop at rest at reference r0 and
+  /// measurement y0 with output u0 (every past v = u0, every applied u = u0 clamped into the
+  /// limits, e = r0 - y0, or y = y0 and r = r0 for the 2DOF predictor); the output is held at
+  /// u0 clamped until the first compute(), which with integral action at that rest returns u0
+  /// (to the rounding of the sums).  A controller with invalid parameters stays faulted.
+  void reset(T u0, T r0, T y0) {
+    const T ua = status_.ok() ? clamp(u0, c_.u_min, c_.u_max) : T{};
+    fill(ua, u0, c_.two_dof ? y0 : r0 - y0, r0, u0);
   }
+
+  /// New taps and limits at run time (between update() and the next compute()): validated as
+  /// configure() does, then swapped in without touching the rings (see the header comment:
+  /// bumpless at rest whenever the new law keeps integral action).  Invalid parameters are
+  /// refused and nothing changes.
+  Status retune(const SmithParams<MaxTaps>& p) {
+    Taps k;
+    const Status s = derive(p, k);
+    if (s.ok()) c_ = k;
+    return s;
+  }
+  /// Shadow parameter set (shadow_set.hpp, as runtime/pid2.hpp): stage() validates and stores
+  /// (from a background task), apply_staged() at a sample boundary swaps it in; a second
+  /// stage() before the swap is refused.
+  Status stage(const SmithParams<MaxTaps>& p) { return shadow_.stage([&](Taps& k) { return derive(p, k); }); }
+  bool apply_staged() { return shadow_.apply([this](const Taps& k) { c_ = k; }); }
 
   /// New output limits at run time (between update() and the next compute()), without a full
   /// parameter set.  No state needs correcting: the model's H taps read the applied values and,
@@ -111,7 +140,7 @@ class Smith {
   /// clamped into the new limits.  Refused (nothing changes) unless u_min < u_max.
   Status set_limits(T u_min, T u_max) {
     if (!(u_min < u_max)) return invalid("u_max", "must be greater than u_min");
-    u_min_ = u_min; u_max_ = u_max;
+    c_.u_min = u_min; c_.u_max = u_max;
     return Status{};
   }
 
@@ -120,12 +149,35 @@ class Smith {
   T last_output() const { return u_; }
 
  private:
+  // The law's coefficients: what configure(), retune() and stage() derive.
+  struct Taps {
+    G ku[2 * MaxTaps]{};  ///< u taps (-F, +H), non-zero only
+    int lu[2 * MaxTaps]{};
+    bool fv[2 * MaxTaps]{}; ///< the tap reads the v ring (F with anti-windup), else the u ring
+    G kx[MaxTaps]{};      ///< taps on x = e (G) or x = y (-G, 2DOF), non-zero only
+    int lx[MaxTaps]{};
+    G kr[MaxTaps]{};      ///< r taps (GT, 2DOF only), non-zero only
+    int lr[MaxTaps]{};
+    int nu = 0, nx = 0, nr = 0;
+    bool two_dof = false; ///< nGT > 0: x = y and r is stored, else x = e = r - y
+    T u_min{}, u_max{};
+  };
+
   int index(int lag) const { const int i = head_ - lag; return i < 0 ? i + Capacity : i; }
 
-  Status derive(const SmithParams<MaxTaps>& p) {
+  // reset()'s rings: applied u = ua, v = v0, x = x0, r = r0; the output held at v0 clamped
+  void fill(T ua, T v0, T x0, T r0, T u0) {
+    for (int i = 0; i < Capacity; ++i) { uh_[i] = ua; vh_[i] = v0; xh_[i] = x0; rh_[i] = r0; }
+    v_ = v0;
+    head_ = 0;
+    fault_ = !status_.ok();
+    u_ = status_.ok() ? clamp(u0, c_.u_min, c_.u_max) : T{};
+  }
+
+  static Status derive(const SmithParams<MaxTaps>& p, Taps& k) {
     using tr = scalar_traits<T>;
-    nu_ = nx_ = nr_ = 0;
-    two_dof_ = false;
+    k.nu = k.nx = k.nr = 0;
+    k.two_dof = false;
     if (!std::isfinite(p.Ts) || !(p.Ts > 0.0)) return invalid("Ts", "must be positive and finite");
     if (p.nF < 0 || p.nF > MaxTaps) return invalid("nF", "must be in [0, MaxTaps]");
     if (p.nH < 0 || p.nH > MaxTaps) return invalid("nH", "must be in [0, MaxTaps]");
@@ -145,10 +197,10 @@ class Smith {
       const SmithTap t = f ? p.F[i] : p.H[i - p.nF];
       if (t.lag < 1 || t.lag >= Capacity) return invalid(f ? "F" : "H", "lag must be in [1, Capacity)");
       if (t.coef == 0.0) continue;
-      ku_[nu_] = tr::gain_from_double(f ? -t.coef : t.coef, ok);
+      k.ku[k.nu] = tr::gain_from_double(f ? -t.coef : t.coef, ok);
       if (!ok) return invalid(f ? "F" : "H", "tap out of the scalar type's range");
-      fv_[nu_] = f && p.anti_windup;
-      lu_[nu_++] = t.lag;
+      k.fv[k.nu] = f && p.anti_windup;
+      k.lu[k.nu++] = t.lag;
     }
     const bool two = p.nGT > 0;  // GT on r and -G on y, else G on e
     for (int i = 0; i < p.nGT + p.nG; ++i) {  // GT (r) and G (e or y): same scaling, same checks
@@ -156,24 +208,15 @@ class Smith {
       const SmithTap t = r ? p.GT[i] : p.G[i - p.nGT];
       if (t.lag < 0 || t.lag >= Capacity) return invalid(r ? "GT" : "G", "lag must be in [0, Capacity)");
       if (t.coef == 0.0) continue;
-      const G k = tr::gain_from_double((two && !r ? -t.coef : t.coef) * ks, ok);
+      const G g = tr::gain_from_double((two && !r ? -t.coef : t.coef) * ks, ok);
       if (!ok) return invalid(r ? "GT" : "G", "tap out of the scalar type's range (rescale)");
-      if (r) { kr_[nr_] = k; lr_[nr_++] = t.lag; } else { kx_[nx_] = k; lx_[nx_++] = t.lag; }
+      if (r) { k.kr[k.nr] = g; k.lr[k.nr++] = t.lag; } else { k.kx[k.nx] = g; k.lx[k.nx++] = t.lag; }
     }
-    two_dof_ = two;
-    return scalar_limits(p.u_min, p.u_max, us, u_min_, u_max_);
+    k.two_dof = two;
+    return scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max);
   }
 
-  G ku_[2 * MaxTaps]{};  ///< u taps (-F, +H), non-zero only
-  int lu_[2 * MaxTaps]{};
-  bool fv_[2 * MaxTaps]{}; ///< the tap reads the v ring (F with anti-windup), else the u ring
-  G kx_[MaxTaps]{};      ///< taps on x = e (G) or x = y (-G, 2DOF), non-zero only
-  int lx_[MaxTaps]{};
-  G kr_[MaxTaps]{};      ///< r taps (GT, 2DOF only), non-zero only
-  int lr_[MaxTaps]{};
-  int nu_ = 0, nx_ = 0, nr_ = 0;
-  bool two_dof_ = false; ///< nGT > 0: x = y and r is stored, else x = e = r - y
-  T u_min_{}, u_max_{};
+  Taps c_{};
   T uh_[Capacity]{};     ///< ring of applied u; uh_[head_ - L] = u_{k-L}
   T vh_[Capacity]{};     ///< ring of unsaturated v (read by F with anti-windup)
   T xh_[Capacity]{};     ///< ring of x (e, or y for the 2DOF predictor); xh_[head_ - L] = x_{k-L}
@@ -183,6 +226,7 @@ class Smith {
   T u_{};
   bool fault_ = false;
   Status status_{};
+  ShadowSet<Taps> shadow_{};
 };
 
 }  // namespace twodof::runtime

@@ -23,11 +23,18 @@
 //    outer band under BandSwitch::restart the gap u - v is the intended G2 kick, and
 //    back-calculation would cancel the kick through G1's integral; there G1's integral is
 //    protected by clamping (conditional integration) instead.
+//  * Start and parameter changes (issue 14): reset(u0, r0, y0) sets the states of a loop at
+//    rest at (r0, y0) with output u0 (G1's integral holds the rest of u0, the band is that of
+//    r0 - y0, so the first compute() makes no band-switch shift); retune() and the shadow set
+//    (stage() + apply_staged()) are bumpless as runtime/pid2.hpp's: G1's integral absorbs the
+//    change of the direct terms k1 e + k2 gamma y at the last inputs.  A target without double
+//    constructs the controller from host-computed SwitchingPiCoeffs (check()).
 #include <cmath>
 
 #include "twodof/runtime/anti_windup.hpp"
 #include "twodof/runtime/discretization.hpp"
 #include "twodof/runtime/fixed_point.hpp"
+#include "twodof/runtime/shadow_set.hpp"
 #include "twodof/runtime/status.hpp"
 
 namespace twodof::runtime {
@@ -112,15 +119,43 @@ Status derive(const SwitchingPiParams& p, SwitchingPiCoeffs<T>& k) {
   return Status{};
 }
 
+/// Validate coefficients computed elsewhere (a target's SwitchingPi(const SwitchingPiCoeffs<T>&),
+/// retune(), stage()): T only, no double.  Gains finite (Q31: shifts in [-31, 30]), gamma1 > 0 >
+/// gamma2, u_min < u_max, a known anti-windup mode and band-switch rule.
+template <class T>
+Status check(const SwitchingPiCoeffs<T>& k) {
+  using tr = scalar_traits<T>;
+  const typename tr::gain g[] = {k.k1, k.b1, k.k2, k.b2, k.ar};
+  for (const auto& x : g)
+    if (!tr::gain_ok(x)) return invalid("coeffs", "a gain is not finite (Q31: a shift is outside [-31, 30])");
+  if (!tr::is_finite(k.gamma1) || !(k.gamma1 > T{})) return invalid("gamma1", "must be positive");
+  if (!tr::is_finite(k.gamma2) || !(k.gamma2 < T{})) return invalid("gamma2", "must be negative");
+  if (!(k.u_min < k.u_max)) return invalid("u_max", "must be greater than u_min");
+  if (k.anti_windup != AntiWindup::back_calculation && k.anti_windup != AntiWindup::clamping &&
+      k.anti_windup != AntiWindup::none)
+    return invalid("anti_windup", "unknown mode");
+  if (k.band_switch != BandSwitch::restart && k.band_switch != BandSwitch::bumpless)
+    return invalid("band_switch", "must be restart or bumpless");
+  return Status{};
+}
+
 template <class T>
 class SwitchingPi {
  public:
   using traits = scalar_traits<T>;
 
   explicit SwitchingPi(const SwitchingPiParams& p = SwitchingPiParams{}) { configure(p); }
+  /// From host-computed coefficients: no double arithmetic on the target (check()).
+  explicit SwitchingPi(const SwitchingPiCoeffs<T>& k) { configure(k); }
 
   Status configure(const SwitchingPiParams& p) {
     status_ = derive<T>(p, c_);
+    reset();
+    return status_;
+  }
+  Status configure(const SwitchingPiCoeffs<T>& k) {
+    status_ = check(k);
+    c_ = k;
     reset();
     return status_;
   }
@@ -128,8 +163,8 @@ class SwitchingPi {
   T compute(T r, T y) {
     if (fault_) return u_;
     const T e = r - y;
-    const int g = e > c_.gamma1 ? 1 : (e <= c_.gamma2 ? -1 : 0);  // eq 14
-    const T s = g > 0 ? y : (g < 0 ? -y : T{});
+    const int g = band(e);
+    const T s = band_signal(g, y);
     if (g != gamma_ && started_) {
       if (c_.band_switch == BandSwitch::restart) x2_ = T{};          // G2 starts afresh
       else x1_ = x1_ + (c_.k2 * s_ - c_.k2 * s);  // bumpless: v(new band) = v(old band)
@@ -162,6 +197,36 @@ class SwitchingPi {
     fault_ = !status_.ok();
     u_ = status_.ok() ? clamp(T{}, c_.u_min, c_.u_max) : T{};
   }
+  /// Initialised reset: the states of a loop at rest with reference r0, measurement y0 and
+  /// output u0, so that compute(r0, y0) returns u0 (clamped; to the rounding of the sum): the
+  /// band is that of e0 = r0 - y0 (no band-switch shift at the first compute()), G2's integral
+  /// 0, G1's integral the rest of u0.  A controller with invalid parameters stays faulted.
+  void reset(T u0, T r0, T y0) {
+    reset();
+    if (!status_.ok()) return;
+    const T e = r0 - y0;
+    const int g = band(e);
+    const T s = band_signal(g, y0);
+    x1_ = u0 - (c_.k1 * e + (c_.k2 * s + x2_));
+    e_ = e; s_ = s; gamma_ = g; v_ = u0;
+    u_ = clamp(u0, c_.u_min, c_.u_max);
+    started_ = true;
+  }
+
+  /// Bumpless parameter change (between update() and the next compute()): G1's integral
+  /// absorbs the change of the direct terms k1 e + k2 gamma y at the last inputs, so that the
+  /// new law gives there the unsaturated output the old one gave (as runtime/pid2.hpp).
+  /// Invalid parameters are refused and nothing changes.
+  Status retune(const SwitchingPiParams& p) { SwitchingPiCoeffs<T> k; return retune_if(derive<T>(p, k), k); }
+  Status retune(const SwitchingPiCoeffs<T>& k) { return retune_if(check(k), k); }
+  /// Shadow parameter set (shadow_set.hpp, as runtime/pid2.hpp): stage() validates and
+  /// stores (from a background task), apply_staged() at a sample boundary swaps it in
+  /// bumplessly; a second stage() before the swap is refused.
+  Status stage(const SwitchingPiParams& p) {
+    return shadow_.stage([&](SwitchingPiCoeffs<T>& k) { return derive<T>(p, k); });
+  }
+  Status stage(const SwitchingPiCoeffs<T>& k) { return shadow_.stage(check(k), k); }
+  bool apply_staged() { return shadow_.apply([this](const SwitchingPiCoeffs<T>& k) { retune_coeffs(k); }); }
 
   /// New output limits at run time (between update() and the next compute()), without a full
   /// parameter set.  G1's integral is fed by the applied value (its anti-windup), so no state
@@ -178,8 +243,22 @@ class SwitchingPi {
   /// The band of the last compute(): 1, 0 or -1.
   int gamma() const { return gamma_; }
   T last_output() const { return u_; }
+  const SwitchingPiCoeffs<T>& coeffs() const { return c_; }
+  T integral_state() const { return x1_; }
 
  private:
+  // eq 14: the band of e, and the signal G2 acts on (gamma y)
+  int band(T e) const { return e > c_.gamma1 ? 1 : (e <= c_.gamma2 ? -1 : 0); }
+  static T band_signal(int g, T y) { return g > 0 ? y : (g < 0 ? -y : T{}); }
+  Status retune_if(const Status& s, const SwitchingPiCoeffs<T>& k) {
+    if (s.ok()) retune_coeffs(k);
+    return s;
+  }
+  void retune_coeffs(const SwitchingPiCoeffs<T>& k) {
+    x1_ = x1_ + ((c_.k1 * e_ + c_.k2 * s_) - (k.k1 * e_ + k.k2 * s_));
+    c_ = k;
+  }
+
   SwitchingPiCoeffs<T> c_{};
   Status status_{};
   T x1_{}, x2_{};            ///< integral states of G1 (on e) and G2 (on gamma y)
@@ -187,6 +266,7 @@ class SwitchingPi {
   int gamma_ = 0;
   bool started_ = false;     ///< a first compute() sets the band without a bumpless shift
   bool fault_ = false;
+  ShadowSet<SwitchingPiCoeffs<T>> shadow_{};
 };
 
 }  // namespace twodof::runtime
