@@ -522,15 +522,16 @@ TEST(CCodegenApi, SwitchingPiQ31RetuneToOtherShiftsIsRefused) {
 // initialised reset, retune and set_limits, each the runtime's: 1DOF and 2DOF, with and without
 // the anti-windup, through saturation, a limit change, two retunes and two initialised resets,
 // sample for sample (float bit for bit, Q31 exactly).
-TEST(CCodegenApi, SmithEveryCallIdenticalToRuntime) {
-  for (bool two : {false, true})
-    for (bool aw : {true, false}) {
-      SCOPED_TRACE(std::string(two ? "2DOF" : "1DOF") + (aw ? " anti-windup" : " no anti-windup"));
-      check_smith_api<double>(smith_spec(two, aw), codegen::CType::f64, 1.2);
-      check_smith_api<float>(smith_spec(two, aw), codegen::CType::f32, 1.2);
-      check_smith_api<Q31>(smith_spec(two, aw), codegen::CType::q31, 1.02);
-    }
+void check_smith_every_type(bool two) {
+  for (bool aw : {true, false}) {
+    SCOPED_TRACE(aw ? "anti-windup" : "no anti-windup");
+    check_smith_api<double>(smith_spec(two, aw), codegen::CType::f64, 1.2);
+    check_smith_api<float>(smith_spec(two, aw), codegen::CType::f32, 1.2);
+    check_smith_api<Q31>(smith_spec(two, aw), codegen::CType::q31, 1.02);
+  }
 }
+TEST(CCodegenApi, Smith1DofEveryCallIdenticalToRuntime) { check_smith_every_type(false); }
+TEST(CCodegenApi, Smith2DofEveryCallIdenticalToRuntime) { check_smith_every_type(true); }
 TEST(CCodegenApi, SmithQ31RetuneToOtherShiftsIsRefused) {
   check_smith_api<Q31>(smith_spec(true, true), codegen::CType::q31, 1.6, true);
 }
