@@ -31,7 +31,8 @@ stack_of() { awk -F'\t' '$1 ~ /(compute|update|advance|general|step_)/ { if ($2 
 array_size() { printf '%d' "0x$(arm-none-eabi-nm -S "$1" | awk -v s="$2" '$4 == s { print $2 }')"; }
 
 declare -A klass=([pid2]="Pid2<T>" [rst]="Rst<T, target_cases::kRstOrder>" [swpi]="SwitchingPi<T>"
-                  [smith]="Smith<T, target_cases::kSmithTaps, target_cases::kSmithCapacity>")
+                  [smith]="Smith<T, target_cases::kSmithTaps, target_cases::kSmithCapacity>"
+                  [smith1]="Smith<T, target_cases::kSmithTaps, target_cases::kSmith1Capacity>")
 echo "| controller | type, core | generated C: text / data / RAM (bytes) | stack (bytes) | runtime: text / data / RAM (bytes) | stack (bytes) |"
 echo "|---|---|---|---|---|---|"
 for core in m4f m0; do
@@ -39,7 +40,7 @@ for core in m4f m0; do
   types="q31"; [ "$core" = m4f ] && types="f32 q31"
   for ty in $types; do
     T=float; CT=float; [ "$ty" = q31 ] && { T=twodof::runtime::Q31; CT=int32_t; }
-    for ctl in pid2 rst swpi smith; do
+    for ctl in pid2 rst swpi smith smith1; do
       d=$work/$core-$ctl-$ty; mkdir -p "$d"
       # generated C: the object as built, plus the state's size
       printf '#include <stdint.h>\n#include "%s_%s.h"\nchar c_state_bytes[sizeof(%s_%s_state)];\n' "$ctl" "$ty" "$ctl" "$ty" > "$d/cs.c"

@@ -21,11 +21,13 @@ extern "C" {
 #include "pid2_f32.h"
 #include "rst_f32.h"
 #include "smith_f32.h"
+#include "smith1_f32.h"
 #include "swpi_f32.h"
 #endif
 #include "pid2_q31.h"
 #include "rst_q31.h"
 #include "smith_q31.h"
+#include "smith1_q31.h"
 #include "swpi_q31.h"
 }
 
@@ -42,6 +44,7 @@ std::int32_t qc(std::uint32_t b) { return static_cast<std::int32_t>(b); }
 std::int32_t out(Q31 x) { return x.raw; }
 template <class T> using RstN = Rst<T, target_cases::kRstOrder>;
 template <class T> using SmithN = Smith<T, target_cases::kSmithTaps, target_cases::kSmithCapacity>;
+template <class T> using Smith1N = Smith<T, target_cases::kSmithTaps, target_cases::kSmith1Capacity>;
 }  // namespace
 
 // One controller: the runtime object, the generated C state, and four counted functions.
@@ -66,7 +69,8 @@ template <class T> using SmithN = Smith<T, target_cases::kSmithTaps, target_case
   TWODOF_BENCH_CTL(pid2, TY, T, Pid2, pid2, VAL, CVAL, CT)                 \
   TWODOF_BENCH_CTL(rst, TY, T, RstN, rst, VAL, CVAL, CT)                   \
   TWODOF_BENCH_CTL(swpi, TY, T, SwitchingPi, switching_pi, VAL, CVAL, CT)  \
-  TWODOF_BENCH_CTL(smith, TY, T, SmithN, smith, VAL, CVAL, CT)
+  TWODOF_BENCH_CTL(smith, TY, T, SmithN, smith, VAL, CVAL, CT)                   \
+  TWODOF_BENCH_CTL(smith1, TY, T, Smith1N, smith1, VAL, CVAL, CT)
 
 #if TWODOF_TARGET_FLOAT
 TWODOF_BENCH_TYPE(f32, float, f, f, float)
@@ -102,7 +106,8 @@ struct Bench {
   TWODOF_BENCH_ROW(pid2, TY, rt), TWODOF_BENCH_ROW(pid2, TY, c),                    \
   TWODOF_BENCH_ROW(rst, TY, rt), TWODOF_BENCH_ROW(rst, TY, c),                      \
   TWODOF_BENCH_ROW(swpi, TY, rt), TWODOF_BENCH_ROW(swpi, TY, c),                    \
-  TWODOF_BENCH_ROW(smith, TY, rt), TWODOF_BENCH_ROW(smith, TY, c)
+  TWODOF_BENCH_ROW(smith, TY, rt), TWODOF_BENCH_ROW(smith, TY, c),                  \
+  TWODOF_BENCH_ROW(smith1, TY, rt), TWODOF_BENCH_ROW(smith1, TY, c)
 const Bench benches[] = {
 #if TWODOF_TARGET_FLOAT
     TWODOF_BENCH_ROWS(f32),
@@ -122,8 +127,10 @@ TWODOF_BENCH void bench_run() {
 
 int main() {
   pid2_q31_init(&c_pid2_q31); rst_q31_init(&c_rst_q31); swpi_q31_init(&c_swpi_q31); smith_q31_init(&c_smith_q31);
+  smith1_q31_init(&c_smith1_q31);
 #if TWODOF_TARGET_FLOAT
   pid2_f32_init(&c_pid2_f32); rst_f32_init(&c_rst_f32); swpi_f32_init(&c_swpi_f32); smith_f32_init(&c_smith_f32);
+  smith1_f32_init(&c_smith1_f32);
 #endif
   bench_run();
   semihost_write0("bench: done\n");
