@@ -11,6 +11,7 @@
 // generated first, then written by report::write_output_files (each atomically, never over a
 // file twodof did not write).
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -91,7 +92,12 @@ auto as_spec_error(const std::string& where, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const std::invalid_argument& e) {
-    throw SpecError(where, e.what());
+    // a designed controller's Q31 full scales are [codegen]'s keys: the error names them there
+    const std::string what = e.what();
+    for (const char* fs : {"y_full_scale: ", "u_full_scale: "})
+      if (where == "design" && what.rfind(fs, 0) == 0)
+        throw SpecError(field_name("codegen", std::string(fs, std::strlen(fs) - 2)), what.substr(std::strlen(fs)));
+    throw SpecError(where, what);
   }
 }
 

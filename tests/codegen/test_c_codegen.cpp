@@ -133,6 +133,7 @@ RstParams<3> rst3() {
                Ao[] = {1.0, -1.2, 0.48, -0.064};
   for (int i = 0; i < 4; ++i) { p.R[i] = R[i]; p.S[i] = S[i]; p.T[i] = T[i]; p.Ao[i] = Ao[i]; }
   p.Ts = 0.01; p.u_min = -0.7; p.u_max = 0.75;
+  p.u_full_scale = 2.0;  // Q31 headroom rule (docs/runtime.md rule 4): |s_1| = 1.5 (coefficient form)
   return p;
 }
 
@@ -141,6 +142,7 @@ codegen::RstRuntimeParams spec_of(const RstParams<3>& p, bool with_ao) {
   s.R.assign(p.R, p.R + 4); s.S.assign(p.S, p.S + 4); s.T.assign(p.T, p.T + 4);
   if (with_ao) s.Ao.assign(p.Ao, p.Ao + 4);
   s.Ts = p.Ts; s.u_min = p.u_min; s.u_max = p.u_max;
+  s.y_full_scale = p.y_full_scale; s.u_full_scale = p.u_full_scale;
   s.form = p.form;
   return s;
 }
@@ -211,6 +213,7 @@ SwitchingPiParams switching_params() {
   p.delta = 1.1; p.mu = 3.0; p.delta1 = 0.9; p.mu1 = 2.0;
   p.gamma1 = 0.55; p.gamma2 = -0.45; p.Ts = 0.001;
   p.u_min = -0.8; p.u_max = 0.85; p.method = Discretization::tustin;
+  p.u_full_scale = 2.0;  // Q31 headroom rule (docs/runtime.md rule 4): delta + mu Ts/2 = 1.1
   return p;
 }
 
@@ -298,8 +301,10 @@ TEST(CCodegen, SwitchingPiPmsmDesignInClosedLoop) {
   check_switching<double>(p, codegen::CType::f64, in, 20);
   check_switching<float>(p, codegen::CType::f32, in, 20);
   SwitchingPiParams q = p;
-  q.y_full_scale = 4096.0; q.u_full_scale = 16.0;
-  check_switching<Q31>(q, codegen::CType::q31, pmsm_loop(p, 4096.0, 16.0), 20);
+  // Q31 headroom rule (docs/runtime.md rule 4): G1's direct term (delta + mu Ts/2) e reaches
+  // 0.084 x 4096 A
+  q.y_full_scale = 4096.0; q.u_full_scale = 512.0;
+  check_switching<Q31>(q, codegen::CType::q31, pmsm_loop(p, 4096.0, 512.0), 20);
 }
 
 // What `twodof codegen examples/004_pmsm_speed.toml` writes, replayed on the same loop.
@@ -366,8 +371,8 @@ TEST(CCodegen, SmithFromTheDesign) {
   std::vector<Sample> in = inputs(2000, true, 53);
   for (Sample& x : in) { x.r *= 0.1; x.y *= 0.1; x.ua *= 10.0; }  // |e| small: u within the limits often
   check_smith<double, 64>(s, codegen::CType::f64, in);
-  s.y_full_scale = 1.0; s.u_full_scale = 16.0;
-  for (Sample& x : in) { x.ua /= 16.0; if (x.y != x.y) x.y = 0.0; }
+  s.y_full_scale = 1.0; s.u_full_scale = 128.0;  // Q31 headroom rule: the G taps reach 68.5
+  for (Sample& x : in) { x.ua /= 128.0; if (x.y != x.y) x.y = 0.0; }
   check_smith<Q31, 64>(s, codegen::CType::q31, in);
   s.F.clear();
   s.F.push_back({0, 1.0});  // lag 0 on u: refused with the runtime's field name
@@ -470,8 +475,8 @@ TEST(CCodegen, Smith2DofFromTheDesign) {
     EXPECT_NEAR(y.back(), 1.0, 1e-3);  // the load step of 0.1 at sample 250 is rejected
     check_smith<double, 64>(s, codegen::CType::f64, loop);
   }
-  s.y_full_scale = 2.0; s.u_full_scale = 4096.0;
-  for (Sample& x : in) { x.ua /= 4096.0; if (x.y != x.y) x.y = 0.0; }
+  s.y_full_scale = 2.0; s.u_full_scale = 16384.0;  // Q31 headroom rule: the G taps (up to 4.8e3) times y_full_scale
+  for (Sample& x : in) { x.ua /= 16384.0; if (x.y != x.y) x.y = 0.0; }
   check_smith<Q31, 64>(s, codegen::CType::q31, in);
 }
 

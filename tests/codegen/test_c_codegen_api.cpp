@@ -274,6 +274,7 @@ RstParams<3> rst_params(double scale) {
                Ao[] = {1.0, -1.2, 0.48, -0.064};
   for (int i = 0; i < 4; ++i) { p.R[i] = R[i]; p.S[i] = scale * S[i]; p.T[i] = scale * T[i]; p.Ao[i] = Ao[i]; }
   p.Ts = 0.01; p.u_min = -0.7; p.u_max = 0.75;
+  p.u_full_scale = 2.0;  // Q31 headroom rule (docs/runtime.md rule 4): |s_1| = 1.5; a power of two keeps the binades
   return p;
 }
 
@@ -281,6 +282,7 @@ codegen::RstRuntimeParams runtime_params_of(const RstParams<3>& p) {
   codegen::RstRuntimeParams s;
   s.R.assign(p.R, p.R + 4); s.S.assign(p.S, p.S + 4); s.T.assign(p.T, p.T + 4); s.Ao.assign(p.Ao, p.Ao + 4);
   s.Ts = p.Ts; s.u_min = p.u_min; s.u_max = p.u_max;
+  s.y_full_scale = p.y_full_scale; s.u_full_scale = p.u_full_scale;
   s.form = p.form;
   return s;
 }
@@ -449,7 +451,7 @@ std::vector<std::pair<std::string, codegen::CFiles>> every_generated_file() {
     v.push_back({"rst0_" + ts, codegen::generate_c(r0, t, "rst0_" + ts, {})});
     SwitchingPiParams sp;
     sp.delta = 1.1; sp.mu = 3.0; sp.delta1 = 0.9; sp.mu1 = 2.0; sp.gamma1 = 0.55; sp.gamma2 = -0.45; sp.Ts = 0.001;
-    sp.u_min = -0.8; sp.u_max = 0.85;
+    sp.u_min = -0.8; sp.u_max = 0.85; sp.u_full_scale = 2.0;  // Q31 headroom: delta + mu Ts/2 = 1.1
     v.push_back({"spi_" + ts, codegen::generate_c(sp, t, "spi_" + ts, {})});
     sp.band_switch = BandSwitch::bumpless; sp.anti_windup = AntiWindup::none;
     v.push_back({"spib_" + ts, codegen::generate_c(sp, t, "spib_" + ts, {})});

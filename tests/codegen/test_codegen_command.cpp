@@ -74,7 +74,7 @@ anti_windup = "clamping"
 u_min = -8.0
 u_max = 8.0
 y_full_scale = 4096.0
-u_full_scale = 16.0
+u_full_scale = 512.0
 )";
 
 TEST(CodegenCommand, SwitchingPiOfThePmsmExample) {
@@ -91,7 +91,7 @@ TEST(CodegenCommand, SwitchingPiOfThePmsmExample) {
   // Q31 needs full scales: [codegen] (rpm and A), and bumpless from [design]
   std::string text = twodof::testing::read_text_file(example("004_pmsm_speed.toml"));
   text.replace(text.find("gamma2 = -10.0"), 14, "gamma2 = -10.0\nband_switch = \"bumpless\"");
-  text += "\n[codegen]\nname = \"speed_pi\"\ny_full_scale = 4096.0\nu_full_scale = 16.0\n";
+  text += "\n[codegen]\nname = \"speed_pi\"\ny_full_scale = 4096.0\nu_full_scale = 512.0\n";
   const std::string c = codegen_ok(write_spec(dir, text).string(), "q31", dir / "q31", "speed_pi");
   EXPECT_NE(c.find("band switch bumpless"), std::string::npos);
   EXPECT_NE(c.find("q31_neg"), std::string::npos);
@@ -106,7 +106,8 @@ TEST(CodegenCommand, SwitchingPiFromControllerTableAndSmithFromDesign) {
   // the 1DOF Smith predictor (bilinear inner design) in tap form; the 2DOF one as its RST.
   // Float and Q31 are decided from the measured deviation on the predictor's model loop
   // (codegen::rst_deviation_on_model, limit 1e-4): float (delta form) is emitted and says its
-  // deviation; Q31 at the default full scales of 1 is refused in one line naming it.
+  // deviation; Q31 at the default full scales of 1 is refused in one line: it breaks the
+  // headroom rule (docs/runtime.md rule 4), named as [codegen]'s u_full_scale.
   EXPECT_NE(codegen_ok(example("001_smith.toml"), "double", dir / "smith").find("runtime::Smith"), std::string::npos);
   EXPECT_NE(codegen_ok(example("001_smith_rst.toml"), "double", dir / "smith_rst").find("runtime::Rst"), std::string::npos);
   {
@@ -123,6 +124,18 @@ TEST(CodegenCommand, SwitchingPiFromControllerTableAndSmithFromDesign) {
   {
     const fs::path out = dir / "smith_rst_q31";
     const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type q31 --out " +
+                               out.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("twodof: error: codegen.u_full_scale: breaks the headroom rule"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  {
+    // full scales that keep the rule: the deviation on the model loop refuses it (1.5e-2)
+    const std::string text = twodof::testing::read_text_file(example("001_smith_rst.toml")) +
+                             "\n[codegen]\ny_full_scale = 2.0\nu_full_scale = 4096.0\n";
+    const fs::path out = dir / "smith_rst_q31_scaled";
+    const auto r = run_command(cli() + " codegen " + write_spec(dir, text).string() + " --lang c --type q31 --out " +
                                out.string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("twodof: error: --type: the 2DOF Smith predictor in q31 on the predictor's model loop"),

@@ -312,9 +312,11 @@ TEST(SmithDesign, TwoDofRuntimeRunsTheDesign) {
 }
 
 // The same loop in float and Q31 against double, with a load step of 0.1 at 50 s.  Q31:
-// y_full_scale = 2, u_full_scale = 4096 (the partial sums of G y, |G_i| up to ~2.3e3, fit).
-// The tap form's floor eps cond is 48 in float (4.0e8 x 1.2e-7) and larger in Q31: it deviates
-// by more than the signal (docs/papers.md 001 part 3, "Runtime").  The equivalent RST in
+// y_full_scale = 2 and the headroom rule (docs/runtime.md rule 4): the tap form's u_full_scale = 16384
+// (|G_i| up to 4.8e3 times y_full_scale), the equivalent RST's 4096 (its delta form's T, S
+// products up to 801 y_full_scale).
+// The tap form's floor eps cond is 48 in float (4.0e8 x 1.2e-7): it deviates by more than the
+// signal (docs/papers.md 001 part 3, "Runtime").  The equivalent RST in
 // runtime::Rst runs in the delta form there (RstForm::automatic, runtime/rst.hpp), whose
 // coefficients near z = 1 keep their digits: float within 1e-5 of double (it was 97 in the
 // coefficient form), Q31 within 5e-2.
@@ -323,19 +325,23 @@ TEST(SmithDesign, TwoDofRuntimeFloatAndQ31DeviationFromDouble) {
   const SmithPredictor& p = c.s.predictor;
   runtime::Smith<double, 16, 32> D(smith_params(p));
   runtime::Smith<float, 16, 32> F(smith_params(p));
-  runtime::Smith<runtime::Q31, 16, 32> Q(smith_params(p, 2.0, 4096.0));
+  runtime::Smith<runtime::Q31, 16, 32> Q(smith_params(p, 2.0, 16384.0));
   runtime::Rst<float, 8> KF(equivalent_params(p));
   runtime::Rst<runtime::Q31, 8> KQ(equivalent_params(p, 2.0, 4096.0));
   ASSERT_TRUE(D.status().ok() && F.status().ok() && Q.status().ok() && KF.status().ok() && KQ.status().ok());
   const LoopRun d = runtime_step<double>(p, D, 0.1);
-  const LoopRun f = runtime_step<float>(p, F, 0.1), q = runtime_step<runtime::Q31>(p, Q, 0.1, 2.0, 4096.0);
+  const LoopRun f = runtime_step<float>(p, F, 0.1), q = runtime_step<runtime::Q31>(p, Q, 0.1, 2.0, 16384.0);
   const LoopRun kf = runtime_step<float>(p, KF, 0.1), kq = runtime_step<runtime::Q31>(p, KQ, 0.1, 2.0, 4096.0);
   std::printf("2DOF Smith (001_smith_rst) max |u - u_double|: float %.3g, Q31 %.3g; max |y - y_double|: "
               "float %.3g, Q31 %.3g (equivalent RST in runtime::Rst, %s form: float %.3g, Q31 %.3g)\n",
               max_diff(f.u, d.u), max_diff(q.u, d.u), max_diff(f.y, d.y), max_diff(q.y, d.y),
               runtime::to_string(KF.coeffs().form), max_diff(kf.y, d.y), max_diff(kq.y, d.y));
   EXPECT_GT(std::numeric_limits<float>::epsilon() * g_condition(c.s.taps), 1.0);
-  for (const LoopRun* x : {&f, &q}) EXPECT_GT(max_diff(x->y, d.y), 1.0);
+  EXPECT_GT(max_diff(f.y, d.y), 1.0);  // float: eps cond = 48
+  // Q31 in the tap form within the headroom rule: measured 5.9e-2 (1.9e3 at u_full_scale 4096,
+  // which broke the rule: the saturated G y products, not the conditioning, lost the loop)
+  EXPECT_LT(max_diff(q.y, d.y), 0.2);
+  EXPECT_GT(max_diff(q.y, d.y), max_diff(kq.y, d.y));
   EXPECT_EQ(KF.coeffs().form, runtime::RstForm::delta);
   EXPECT_EQ(KQ.coeffs().form, runtime::RstForm::delta);
   EXPECT_LT(max_diff(kf.y, d.y), 1e-5);  // measured 8.9e-7

@@ -13,6 +13,7 @@ template <class T> int run() {
   Pid2<T> h(a.coeffs()); h.reset(T{}, T{}, T{}); h.set_manual(T{}); h.set_auto();
   h.update(h.compute(T{}, T{})); (void)h.set_limits(h.coeffs().u_min, h.coeffs().u_max);
   RstParams<3> q; q.R[0]=1; q.S[3]=1; q.T[3]=1; q.Ts=1;
+  q.u_full_scale = 2;  // Q31 headroom rule: the rest value of p_3, |t_3| + |s_3| = 2
   Rst<T,3> ra(q); ra.update(ra.compute(T{}, T{}));
   Rst<T,3> rh(ra.coeffs()); rh.update(rh.compute(T{}, T{}));
   (void)rh.stage(ra.coeffs()); (void)rh.apply_staged();

@@ -100,3 +100,65 @@ TEST(Q31Rules, EveryControllerRefusesALimitBeyondTheFullScale) {
   Smith<Q31, 4, 8> S2(sm);
   EXPECT_EQ(field(S2.status()), "ok");
 }
+
+// The headroom rule of Rst, the switching PI and the Smith predictor (docs/runtime.md rule 4):
+// a product of r, y or e with a gain beyond u_full_scale / y_full_scale saturates and gives v
+// the wrong value; derive() returned ok before (issue 15 sec. 3).
+TEST(Q31Rules, RstHeadroomRuleIsEnforced) {
+  RstParams<2> p;  // R = (z - 1)(z - 0.5), S = 3 z^2 - 4 z + 1.2, T = 0.2 z^2
+  p.R[0] = 1.0; p.R[1] = -1.5; p.R[2] = 0.5;
+  p.S[0] = 3.0; p.S[1] = -4.0; p.S[2] = 1.2;
+  p.T[0] = 0.2;
+  p.Ts = 0.01; p.u_min = -1.0; p.u_max = 1.0; p.form = RstForm::coefficient;
+  RstCoeffs<Q31, 2> k;
+  EXPECT_EQ(field(derive<Q31, 2>(p, k)), "u_full_scale");  // |s_1| = 4 > 1
+  p.u_full_scale = 4.0;  // the products fit; the rest value of p_1 from y, |s_1 + s_2| = 2.8, too
+  EXPECT_EQ(field(derive<Q31, 2>(p, k)), "ok");
+  p.y_full_scale = 2.0;  // 4 y_full_scale = 8 > 4
+  EXPECT_EQ(field(derive<Q31, 2>(p, k)), "u_full_scale");
+  p.form = RstForm::delta;
+  EXPECT_EQ(field(derive<Q31, 2>(p, k)), "u_full_scale");
+  p.u_full_scale = 8.0;
+  p.form = RstForm::coefficient;
+  EXPECT_EQ(field(derive<Q31, 2>(p, k)), "ok");
+  RstCoeffs<float, 2> kf;  // physical units: no rule
+  p.u_full_scale = 1.0;
+  EXPECT_EQ(field(derive<float, 2>(p, kf)), "ok");
+}
+
+TEST(Q31Rules, SwitchingPiHeadroomRuleIsEnforced) {
+  // the PMSM speed loop of examples/004_pmsm_speed.toml (rpm, A): delta = 0.083 A/rpm
+  SwitchingPiParams sp;
+  sp.delta = 0.0831; sp.mu = 23.1; sp.delta1 = 0.0406; sp.mu1 = 14.1; sp.gamma1 = 10.0; sp.gamma2 = -10.0;
+  sp.Ts = 1e-4; sp.u_min = -8.0; sp.u_max = 8.0;
+  sp.y_full_scale = 4096.0; sp.u_full_scale = 16.0;  // G1's term on e within 4096 rpm: 340 A
+  SwitchingPiCoeffs<Q31> k;
+  Status s = derive<Q31>(sp, k);
+  EXPECT_EQ(field(s), "u_full_scale");
+  if (!s.ok()) EXPECT_NE(std::string(s.problem).find("G1"), std::string::npos);
+  sp.u_full_scale = 512.0;
+  EXPECT_EQ(field(derive<Q31>(sp, k)), "ok");
+  sp.delta = 0.0; sp.delta1 = 0.2;  // G2's term on gamma y: 819 A
+  s = derive<Q31>(sp, k);
+  EXPECT_EQ(field(s), "u_full_scale");
+  if (!s.ok()) EXPECT_NE(std::string(s.problem).find("G2"), std::string::npos);
+  SwitchingPiCoeffs<double> kd;
+  EXPECT_EQ(field(derive<double>(sp, kd)), "ok");
+}
+
+TEST(Q31Rules, SmithHeadroomRuleIsEnforced) {
+  SmithParams<4> sm;
+  sm.G[0] = {0, 3.0}; sm.G[1] = {1, -2.5}; sm.nG = 2; sm.F[0] = {1, -0.5}; sm.nF = 1;
+  sm.Ts = 0.1; sm.u_min = -1.0; sm.u_max = 1.0;
+  Smith<Q31, 4, 8> A(sm);  // 3 e for e within y_full_scale 1
+  EXPECT_EQ(field(A.status()), "u_full_scale");
+  EXPECT_TRUE(A.fault());
+  sm.u_full_scale = 4.0;
+  Smith<Q31, 4, 8> B(sm);
+  EXPECT_EQ(field(B.status()), "ok");
+  sm.GT[0] = {0, 5.0}; sm.nGT = 1;  // 2DOF: the r tap too
+  Smith<Q31, 4, 8> C(sm);
+  EXPECT_EQ(field(C.status()), "u_full_scale");
+  Smith<float, 4, 8> F(sm);
+  EXPECT_EQ(field(F.status()), "ok");
+}

@@ -138,12 +138,14 @@ TEST(RuntimeRst, FaultHoldsThroughUpdates) {
 TEST(RuntimeRst, RandomInputsStayFiniteAndLimited) {
   Rst<double, 2> C(loop_rst(1.5));
   RstParams<2> pq = loop_rst(1.5);
-  pq.y_full_scale = 4.0; pq.u_full_scale = 2.0;
+  // Q31 headroom rule (docs/runtime.md rule 4): the products of r, y with T, S (delta form)
+  // reach 51 y_full_scale
+  pq.y_full_scale = 4.0; pq.u_full_scale = 256.0;
   Rst<Q31, 2> Q(pq);
-  ASSERT_TRUE(Q.status().ok());
+  ASSERT_TRUE(Q.status().ok()) << Q.status().field;
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> uni(-100.0, 100.0);
-  const Q31 qmax = Q31::from_double(0.75);
+  const Q31 qmax = Q31::from_double(1.5 / pq.u_full_scale);
   for (int k = 0; k < 300000; ++k) {
     const double r = (rng() & 31) == 0 ? 1e300 : uni(rng), y = (rng() & 31) == 1 ? -1e300 : uni(rng);
     const double u = C.compute(r, y);

@@ -110,8 +110,9 @@ TEST(RuntimeSmith, ValidationAndGuards) {
   EXPECT_TRUE(C.fault());
   C.reset();
   EXPECT_FALSE(C.fault());
-  Smith<Q31, 6, 16> Q(p);  // the G taps (up to 68.5) fit a Q31Gain
-  EXPECT_TRUE(Q.status().ok());
+  p.u_full_scale = 128.0;  // Q31 headroom rule: the G taps (up to 68.5) times e within y_full_scale 1
+  Smith<Q31, 6, 16> Q(p);  // and they fit a Q31Gain
+  EXPECT_TRUE(Q.status().ok()) << Q.status().field;
 }
 
 namespace {

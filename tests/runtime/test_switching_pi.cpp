@@ -190,11 +190,12 @@ TEST(RuntimeSwitchingPi, ValidationLimitsAndGuards) {
   EXPECT_TRUE(C.fault());
   C.reset();
   EXPECT_FALSE(C.fault());
-  p.y_full_scale = 4000.0; p.u_full_scale = 10.0;
+  // Q31 headroom rule (docs/runtime.md rule 4): G1's direct term delta e reaches 0.8 x 4000 A
+  p.y_full_scale = 4000.0; p.u_full_scale = 4096.0;
   SwitchingPi<Q31> Q(p);
-  ASSERT_TRUE(Q.status().ok());
+  ASSERT_TRUE(Q.status().ok()) << Q.status().field;
   const Q31 uq = Q.compute(Q31::from_double(0.5), Q31{});
-  EXPECT_NEAR(uq.to_double(), 0.5, 1e-9);  // saturated at u_max / u_full_scale
+  EXPECT_NEAR(uq.to_double(), 5.0 / 4096.0, 1e-9);  // saturated at u_max / u_full_scale
 }
 
 // Issue 14: limits at run time without a full parameter set.  Narrowed from +-5 to +-2 while

@@ -140,8 +140,9 @@ RstCase rst_case(const std::string& src) {
   RstCase c{RstParams<kRstOrder>{}, twodof::c2d(d.plant.G, s.Ts, twodof::Method::zoh)};
   for (int i = 0; i <= kRstOrder; ++i) { c.p.R[i] = s.R[i]; c.p.S[i] = s.S[i]; c.p.T[i] = s.T[i]; }
   c.p.Ts = s.Ts; c.p.u_min = -0.5; c.p.u_max = 0.5;
-  // S ~ 860 y: the partial sums need u_full_scale >> 860 y_full_scale (rule 4)
-  c.p.y_full_scale = 2.0; c.p.u_full_scale = 256.0;  // the G taps on e fit (64 saturated the Q31 loop)
+  // the headroom rule (docs/runtime.md rule 4): the products of r, y with T, S reach 317
+  // y_full_scale in the delta form (S ~ 860 y in the coefficient form)
+  c.p.y_full_scale = 2.0; c.p.u_full_scale = 1024.0;
   return c;
 }
 
@@ -149,7 +150,7 @@ SwitchingPiParams swpi_case(const std::string& src) {
   const auto d = twodof::cli::run_design_file(src + "/examples/004_pmsm_speed.toml");
   SwitchingPiParams p = twodof::runtime_params(std::get<twodof::SwitchingPi>(*d.design.controller));
   p.u_min = -8.0; p.u_max = 8.0; p.method = Discretization::tustin;  // [simulation] of the example
-  p.y_full_scale = 4096.0; p.u_full_scale = 16.0;                      // tests/codegen's Q31 scaling
+  p.y_full_scale = 4096.0; p.u_full_scale = 512.0;  // the headroom rule: (delta + mu Ts/2) 4096 = 345 A
   return p;
 }
 

@@ -190,6 +190,28 @@ bool derive_delta(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
   return all;
 }
 
+/// Q31 rule 4 (headroom, docs/runtime.md) for the coefficients in force, in Q31 units (u per
+/// unit of y, scaled by y_full_scale / u_full_scale): every product of r or y with a coefficient
+/// (t_j r, ms_j y, j = 0..N, in either form) and, in the coefficient form, the part of each
+/// partial sum at rest that r and y set, p_j = sum_{i >= j} (t_i r + ms_i y) (as Pid2's filter
+/// memory at rest), stay inside u_full_scale for r, y within y_full_scale.  The largest of
+/// them: above 1 a term saturates and v is wrong, even of the wrong sign.  The part the
+/// outputs set (-r_i u at rest) is the loop's, not a rule of the coefficients: codegen's loop
+/// peaks cover it (codegen/q31_scaling.hpp).
+template <int N>
+double rst_headroom(const RstCoeffs<Q31, N>& k) {
+  double h = 0.0, tail_t = 0.0, tail_s = 0.0;
+  for (int j = N; j >= 0; --j) {
+    const double t = k.t[j].to_double(), s = k.ms[j].to_double();
+    h = std::fmax(h, std::fmax(std::fabs(t), std::fabs(s)));
+    if (k.form == RstForm::coefficient && j >= 1) {
+      tail_t += t; tail_s += s;
+      h = std::fmax(h, std::fabs(tail_t) + std::fabs(tail_s));
+    }
+  }
+  return h;
+}
+
 template <class Tp, int N>
 Status derive(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
   using tr = scalar_traits<Tp>;
@@ -220,17 +242,25 @@ Status derive(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
   k.form = form;
   if (form == RstForm::delta) {
     if (!derive_delta<Tp, N>(p, k)) return invalid("R", "a coefficient is out of the scalar type's range (rescale)");
-    return scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max);
+  } else {
+    for (int j = 0; j <= N; ++j) {
+      const double rj = p.R[j] / r0, aoj = ao_zero ? 0.0 : p.Ao[j];
+      k.t[j] = tr::gain_from_double(p.T[j] / r0 * ks, ok); all = all && ok;
+      k.ms[j] = tr::gain_from_double(-p.S[j] / r0 * ks, ok); all = all && ok;
+      k.mao[j] = tr::gain_from_double(j == 0 ? 0.0 : (p.anti_windup ? -aoj : -rj), ok); all = all && ok;
+      k.g[j] = tr::gain_from_double(j == 0 ? 0.0 : (p.anti_windup ? aoj - rj : 0.0), ok); all = all && ok;
+    }
+    if (!all) return invalid("R", "a coefficient is out of the scalar type's range (rescale)");
   }
-  for (int j = 0; j <= N; ++j) {
-    const double rj = p.R[j] / r0, aoj = ao_zero ? 0.0 : p.Ao[j];
-    k.t[j] = tr::gain_from_double(p.T[j] / r0 * ks, ok); all = all && ok;
-    k.ms[j] = tr::gain_from_double(-p.S[j] / r0 * ks, ok); all = all && ok;
-    k.mao[j] = tr::gain_from_double(j == 0 ? 0.0 : (p.anti_windup ? -aoj : -rj), ok); all = all && ok;
-    k.g[j] = tr::gain_from_double(j == 0 ? 0.0 : (p.anti_windup ? aoj - rj : 0.0), ok); all = all && ok;
+  if (const Status s = scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max); !s.ok()) return s;
+  if constexpr (tr::is_fixed) {
+    // issue 15 sec. 3: status ok before, and the saturated terms gave v the wrong value
+    if (rst_headroom<N>(k) > 1.0)
+      return invalid("u_full_scale", "breaks the headroom rule: a product of r or y with a coefficient of T or S "
+                                     "(or, in the coefficient form, a partial sum's part from r and y at rest) exceeds it "
+                                     "for r, y within y_full_scale (docs/runtime.md)");
   }
-  if (!all) return invalid("R", "a coefficient is out of the scalar type's range (rescale)");
-  return scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max);
+  return Status{};
 }
 
 /// Validate coefficients computed elsewhere (a target's Rst(const RstCoeffs&)): Tp only.

@@ -213,7 +213,19 @@ class Smith {
       if (r) { k.kr[k.nr] = g; k.lr[k.nr++] = t.lag; } else { k.kx[k.nx] = g; k.lx[k.nx++] = t.lag; }
     }
     k.two_dof = two;
-    return scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max);
+    if (const Status s = scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max); !s.ok()) return s;
+    // Q31 rule 4 (headroom, docs/runtime.md; issue 15 sec. 3): every product of a tap with r, y
+    // or e stays inside u_full_scale for them within y_full_scale (a saturated term gives v the
+    // wrong value; status ok before).  The u taps act on values already inside u_full_scale;
+    // their partial sums are the loop's (codegen emits the 2DOF predictor as its equivalent
+    // RST, whose rule is runtime/rst.hpp's).
+    if constexpr (tr::is_fixed) {
+      for (int i = 0; i < k.nx + k.nr; ++i)
+        if (std::fabs((i < k.nx ? k.kx[i] : k.kr[i - k.nx]).to_double()) > 1.0)
+          return invalid("u_full_scale", "breaks the headroom rule: a tap times r, y or e (G, GT) exceeds it for "
+                                         "them within y_full_scale (docs/runtime.md)");
+    }
+    return Status{};
   }
 
   Taps c_{};

@@ -116,6 +116,18 @@ Status derive(const SwitchingPiParams& p, SwitchingPiCoeffs<T>& k) {
   if (p.band_switch != BandSwitch::restart && p.band_switch != BandSwitch::bumpless)
     return invalid("band_switch", "must be restart or bumpless");
   k.band_switch = p.band_switch;
+  // Q31 rule 4 (headroom, docs/runtime.md; issue 15 sec. 3): the direct terms of v = k1 e + x1
+  // + (k2 gamma y + x2) stay inside u_full_scale for e, y within y_full_scale; a saturated term
+  // gives v the wrong value (status ok before).  e = r - y itself must fit y_full_scale (the
+  // loop's peaks: codegen/q31_scaling.hpp).
+  if constexpr (tr::is_fixed) {
+    if (std::fabs(k.k1.to_double()) > 1.0)
+      return invalid("u_full_scale", "breaks the headroom rule: G1's direct term (delta + mu Ts/2) e exceeds it for e "
+                                     "within y_full_scale (docs/runtime.md)");
+    if (std::fabs(k.k2.to_double()) > 1.0)
+      return invalid("u_full_scale", "breaks the headroom rule: G2's direct term (delta1 + mu1 Ts/2) gamma y exceeds it "
+                                     "for y within y_full_scale (docs/runtime.md)");
+  }
   return Status{};
 }
 
