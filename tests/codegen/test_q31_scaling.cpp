@@ -7,10 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
+#include "design_runner.hpp"
+#include "simulate_command.hpp"
+#include "spec_fields.hpp"
 #include "twodof/codegen/q31_scaling.hpp"
 #include "twodof/control/any_controller.hpp"
+#include "twodof/control/switching_pi.hpp"
+#include "twodof/runtime/switching_pi.hpp"
 #include "twodof/design/linear_motor.hpp"
 #include "twodof/sim/simulate.hpp"
 
@@ -101,4 +107,75 @@ TEST(Q31Scaling, GivenFullScalesThatCannotHoldAreRefused) {
   EXPECT_EQ(w.field, "y_full_scale");
   // the computed ones hold
   EXPECT_TRUE(codegen::check_full_scales(s, s.y_full_scale, s.u_full_scale).field.empty());
+}
+
+// Issue 15's goal, measured (docs/runtime.md "Q31 scaling of a design"): the Q31 controller at
+// the full scales codegen computes, replayed on the double loop it was scaled from, against
+// the double controller.  Relative to the peak of |u|: Pid2 of the linear motor (wc78) and
+// the switching PI of the PMSM speed loop (examples/004_pmsm_speed.toml, the full scales the
+// same rule gives: y 4096 rpm over the 2000 rpm reference, u 512 A by its headroom rule,
+// (delta + mu Ts/2) 4096 = 345 A).
+namespace {
+
+struct Deviation { double worst, peak, final_double, final_q31; };
+
+template <class Ctl, class Cq>
+Deviation replay_deviation(Ctl& D, Cq& Q, double ys, double us, const sim::TimeSeries& ts) {
+  using Q31 = runtime::Q31;
+  Deviation d{0.0, 0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const double ud = D.compute(ts.r[i], ts.y[i]);
+    const double uq = Q.compute(Q31::from_double(ts.r[i] / ys), Q31::from_double(ts.y[i] / ys)).to_double() * us;
+    D.update(ts.u[i]);
+    Q.update(Q31::from_double(ts.u[i] / us));
+    d.worst = std::max(d.worst, std::fabs(uq - ud));
+    d.peak = std::max(d.peak, std::fabs(ud));
+    d.final_double = ud; d.final_q31 = uq;
+  }
+  return d;
+}
+
+void print(const char* what, const Deviation& d) {
+  std::printf("%s: Q31 against double on the loop, largest |du| %.3g (%.3g of the peak |u| %.4g); final u "
+              "double %.9g, Q31 %.9g (%.3g of the peak)\n",
+              what, d.worst, d.worst / d.peak, d.peak, d.final_double, d.final_q31,
+              std::fabs(d.final_q31 - d.final_double) / d.peak);
+}
+
+}  // namespace
+
+TEST(Q31Scaling, TheLinearMotorAndPmsmControllersAgainstDouble) {
+  {
+    const Loop L = motor_loop();
+    const codegen::Q31Scaling s = codegen::q31_scaling(L.p, L.ts.r, L.ts.y, L.ts.u);
+    runtime::Pid2Params q = L.p;
+    q.y_full_scale = s.y_full_scale; q.u_full_scale = s.u_full_scale;
+    runtime::Pid2<double> D(L.p);
+    runtime::Pid2<runtime::Q31> Q(q);
+    ASSERT_TRUE(Q.status().ok());
+    const Deviation d = replay_deviation(D, Q, q.y_full_scale, q.u_full_scale, L.ts);
+    print("linear motor wc78 Pid2 (y_full_scale 2, u_full_scale 2^22)", d);
+    EXPECT_LT(d.worst / d.peak, 1e-5);
+    EXPECT_LT(std::fabs(d.final_q31 - d.final_double) / d.peak, 1e-5);
+  }
+  {
+    const auto spec = twodof::cli::run_design_file(std::string(TWODOF_SOURCE_DIR) + "/examples/004_pmsm_speed.toml");
+    const twodof::cli::SimulationSpec ss =
+        twodof::cli::load_simulation(twodof::cli::optional_table(spec.spec, "simulation", ""), spec.design);
+    const sim::TimeSeries ts =
+        sim::simulate(twodof::cli::simulation_plant(spec.plant), *spec.design.controller, ss.scenario);
+    runtime::SwitchingPiParams p = twodof::runtime_params(std::get<SwitchingPi>(*spec.design.controller));
+    p.u_min = -8.0; p.u_max = 8.0; p.method = runtime::Discretization::tustin;  // [simulation]
+    runtime::SwitchingPiParams q = p;
+    q.y_full_scale = 4096.0; q.u_full_scale = 512.0;
+    runtime::SwitchingPi<double> D(p);
+    runtime::SwitchingPi<runtime::Q31> Q(q);
+    ASSERT_TRUE(Q.status().ok());
+    q.u_full_scale = 256.0;  // below the headroom rule: refused
+    EXPECT_STREQ(runtime::SwitchingPi<runtime::Q31>(q).status().field, "u_full_scale");
+    const Deviation d = replay_deviation(D, Q, 4096.0, 512.0, ts);
+    print("PMSM speed switching PI (y_full_scale 4096, u_full_scale 512)", d);
+    EXPECT_LT(d.worst / d.peak, 1e-5);
+    EXPECT_LT(std::fabs(d.final_q31 - d.final_double) / d.peak, 1e-5);
+  }
 }
