@@ -94,9 +94,11 @@ auto as_spec_error(const std::string& where, F&& f) -> decltype(f()) {
   } catch (const std::invalid_argument& e) {
     // a designed controller's Q31 full scales are [codegen]'s keys: the error names them there
     const std::string what = e.what();
+    // (a given controller's are [controller]'s)
     for (const char* fs : {"y_full_scale: ", "u_full_scale: "})
-      if (where == "design" && what.rfind(fs, 0) == 0)
-        throw SpecError(field_name("codegen", std::string(fs, std::strlen(fs) - 2)), what.substr(std::strlen(fs)));
+      if ((where == "design" || where == "controller") && what.rfind(fs, 0) == 0)
+        throw SpecError(field_name(where == "design" ? "codegen" : where, std::string(fs, std::strlen(fs) - 2)),
+                        what.substr(std::strlen(fs)));
     throw SpecError(where, what);
   }
 }
@@ -124,6 +126,25 @@ std::vector<std::string> judge_given(const std::optional<PlantSpec>& plant, cons
   if (const auto m = optional_string(t, "discretization", where)) o.discretization = method_from_string(*m);
   const Verdict v = as_spec_error(where, [&] { return verdict(C, plant->G, o); });
   return refuse_unstable(v, where, allow_unstable);
+}
+
+/// Q31 full scales of a Pid2 (issue 15 sec. 3) from its loop run in double (ts, at p.Ts): every
+/// signal and internal state's peak (codegen/q31_scaling.hpp).  Full scales that table t (where:
+/// [codegen] of a design, [controller] of a given one) does not give are computed; given ones
+/// are kept, refused (one line, naming the key) when they cannot hold a peak and warned about
+/// without the margin.  The origin's notes say what was computed.
+void scale_loop_q31(runtime::Pid2Params& p, const sim::TimeSeries& ts, const toml::table& t, const std::string& where,
+                    codegen::COrigin& origin, std::vector<std::string>& warnings) {
+  const bool gy = t.contains("y_full_scale"), gu = t.contains("u_full_scale");
+  const double y_given = gy ? positive_number(t, "y_full_scale", where) : 0.0;
+  const codegen::Q31Scaling need =
+      as_spec_error(where, [&] { return codegen::q31_scaling(p, ts.r, ts.y, ts.u, y_given); });
+  p.y_full_scale = gy ? y_given : need.y_full_scale;
+  p.u_full_scale = gu ? positive_number(t, "u_full_scale", where) : need.u_full_scale;
+  const codegen::Q31ScaleCheck c = codegen::check_full_scales(need, p.y_full_scale, p.u_full_scale);
+  if (c.refused) throw SpecError(field_name(where, c.field), c.problem);
+  if (!c.field.empty()) warnings.push_back(field_name(where, c.field) + ": " + c.problem);
+  origin.notes += (origin.notes.empty() ? "" : "; ") + codegen::scaling_note(need, gy, gu);
 }
 
 Generated from_controller_table(const toml::table& spec, const toml::table& t, codegen::CType type,
@@ -171,6 +192,20 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
     if (const auto aw = optional_string(t, "anti_windup", where))
       p.anti_windup = anti_windup(*aw, field_name(where, "anti_windup"));
     p.y_full_scale = ys; p.u_full_scale = us;
+    if (type == codegen::CType::q31 && plant) {
+      // the loop on [plant] at the table's sampling and limits, [simulation]'s signals
+      DesignOutcome given;
+      given.controller = AnyController{C};
+      toml::table st;  // [simulation], sampled at the table's Ts
+      if (const toml::table* x = optional_table(spec, "simulation", "")) st = *x;
+      st.insert_or_assign("Ts", s.Ts);
+      SimulationSpec ss = load_simulation(&st, given);
+      ss.scenario.Ts = s.Ts; ss.scenario.u_min = s.u_min; ss.scenario.u_max = s.u_max;
+      if (const auto m = optional_string(t, "discretization", where)) ss.scenario.discretization = method_from_string(*m);
+      const sim::TimeSeries ts = as_spec_error(
+          "simulation", [&] { return sim::simulate(simulation_plant(*plant), *given.controller, ss.scenario); });
+      scale_loop_q31(p, ts, t, where, origin, g.warnings);
+    }
     g.files = as_spec_error(where, [&] { return codegen::generate_c(p, type, g.name, origin); });
   } else if (form == "rst") {
     reject({"Kp", "Ki", "Kd", "Tf", "b", "c", "Tt", "rate_max", "discretization"});
@@ -216,26 +251,14 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
   return g;
 }
 
-/// Q31 full scales of a designed Pid2 (issue 15 sec. 3): the loop of [simulation] (its reference
-/// and disturbances) run in double, every signal and internal state's peak
-/// (codegen/q31_scaling.hpp).  Full scales that [codegen] does not give are computed; given
-/// ones that cannot hold a peak are refused (one line, naming the field), those without the
-/// margin draw a warning.  The origin's notes say what was computed.
+/// A designed Pid2's Q31 full scales (scale_loop_q31) from the loop of [simulation] (its
+/// reference and disturbances) run in double.
 void scale_q31(runtime::Pid2Params& p, const DesignedSpec& d, const toml::table& ct, codegen::COrigin& origin,
                std::vector<std::string>& warnings) {
   const SimulationSpec ss = load_simulation(optional_table(d.spec, "simulation", ""), d.design);
   const sim::TimeSeries ts =
       as_spec_error("simulation", [&] { return sim::simulate(simulation_plant(d.plant), *d.design.controller, ss.scenario); });
-  const bool gy = ct.contains("y_full_scale"), gu = ct.contains("u_full_scale");
-  const double y_given = gy ? positive_number(ct, "y_full_scale", "codegen") : 0.0;
-  const codegen::Q31Scaling need =
-      as_spec_error("design", [&] { return codegen::q31_scaling(p, ts.r, ts.y, ts.u, y_given); });
-  p.y_full_scale = gy ? y_given : need.y_full_scale;
-  p.u_full_scale = gu ? positive_number(ct, "u_full_scale", "codegen") : need.u_full_scale;
-  const codegen::Q31ScaleCheck c = codegen::check_full_scales(need, p.y_full_scale, p.u_full_scale);
-  if (c.refused) throw SpecError(field_name("codegen", c.field), c.problem);
-  if (!c.field.empty()) warnings.push_back(field_name("codegen", c.field) + ": " + c.problem);
-  origin.notes += (origin.notes.empty() ? "" : "; ") + codegen::scaling_note(need, gy, gu);
+  scale_loop_q31(p, ts, ct, "codegen", origin, warnings);
 }
 
 Generated from_design(const toml::table& spec, codegen::CType type, bool allow_unstable) {

@@ -78,7 +78,9 @@ Q31ScaleCheck check_full_scales(const Q31Scaling& need, double y_full_scale, dou
                       number(kQ31Margin) + " (codegen would use " + number(needed) + ")", false};
     }
   };
-  judge("y_full_scale", y_full_scale, need.y_peak, " (|r|, |y|)", need.y_full_scale);
+  // what codegen computes for y (need.y_full_scale is the given one when one was given)
+  judge("y_full_scale", y_full_scale, need.y_peak, " (|r|, |y|)",
+        pow2_at_or_above(need.y_peak > 0.0 ? kQ31Margin * need.y_peak : 1.0));
   judge("u_full_scale", u_full_scale, need.u_peak, " (" + need.u_peak_of + ")", need.u_full_scale);
   return c;
 }

@@ -283,3 +283,85 @@ TEST(CodegenCommand, ErrorsNameTheFieldAndWriteNothing) {
   EXPECT_EQ(run_command(cli() + " codegen " + spec.string() + " --lang c --type int8 --out " + (dir / "o").string()).status, 2);
   EXPECT_FALSE(fs::exists(dir / "o"));
 }
+
+// Issue 15 sec. 3: `codegen --type q31` of a designed Pid2 computes the full scales from the
+// loop (examples/000_linear_motor_wc78.toml: y 2, u 2^22 by the headroom rule) and states them
+// in the header; given ones that cannot hold a peak are refused in one line naming the key
+// (exit 2, nothing written), ones without the margin draw a warning.
+TEST(CodegenCommand, Pid2Q31FullScalesComputedRefusedOrWarned) {
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
+  const std::string motor = twodof::testing::read_text_file(example("000_linear_motor_wc78.toml"));
+  {
+    codegen_ok(example("000_linear_motor_wc78.toml"), "q31", dir / "computed");
+    const std::string h = twodof::testing::read_text_file(dir / "computed" / "controller.h");
+    EXPECT_NE(h.find("y_full_scale = 2.0 and u_full_scale = 4194304.0"), std::string::npos) << h.substr(0, 1200);
+    EXPECT_NE(h.find("u_full_scale computed from the headroom rule"), std::string::npos) << h.substr(0, 1200);
+    EXPECT_NE(h.find("State scaling (Q31)"), std::string::npos);
+  }
+  {
+    // the issue's u_full_scale = 8192: the terms of v reach 1.1e6 A
+    const fs::path out = dir / "refused";
+    const auto r = run_command(cli() + " codegen " +
+                               write_spec(dir, motor + "\n[codegen]\ny_full_scale = 2.0\nu_full_scale = 8192.0\n").string() +
+                               " --lang c --type q31 --out " + out.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("twodof: error: codegen.u_full_scale: the loop's peak", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("needs >= 4.194e+06"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  {
+    // y_full_scale 1.1 holds the 1 m step without the margin of 1.25: written, with a warning
+    const fs::path out = dir / "warned";
+    const auto r = run_command(cli() + " codegen " + write_spec(dir, motor + "\n[codegen]\ny_full_scale = 1.1\n").string() +
+                               " --lang c --type q31 --out " + out.string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("twodof: warning: codegen.y_full_scale: 1.1 holds the loop's peak 1 (|r|, |y|) without the "
+                         "margin of 1.25 (codegen would use 2)"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(out / "controller.c"));
+  }
+}
+
+// The [controller] path: given full scales are kept; on a [plant] the loop (the table's Ts and
+// limits, [simulation]'s signals) refuses those that cannot hold a peak and warns without the
+// margin, as for a design; without a plant the runtime's rules refuse what cannot work.
+TEST(CodegenCommand, Pid2Q31GivenFullScalesOfAControllerTable) {
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
+  const std::string plant = "[plant]\nmodel = \"linear-motor\"\nM = 16.7\nk = 33.0\nB = 0.0\n\n"
+                            "[simulation]\nhorizon = 0.103\nreference = { type = \"step\", amplitude = 1.0, at = 0.0 }\n\n";
+  const std::string table = "[controller]\nform = \"pid2\"\nKp = 73892.9\nKi = 3.84243e6\nKd = 355.255\n"
+                            "Tf = 0.000240385\nb = 0.333333\nc = 0.111111\nTs = 0.0002\ny_full_scale = 2.0\n";
+  const auto run = [&](const std::string& text, const char* out) {
+    return run_command(cli() + " codegen " + write_spec(dir, text).string() + " --lang c --type q31 --out " +
+                       (dir / out).string());
+  };
+  {
+    const auto r = run(plant + table + "u_full_scale = 8192.0\n", "refused");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("twodof: error: controller.u_full_scale: the loop's peak", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "refused"));
+  }
+  {
+    const auto r = run(plant + table + "u_full_scale = 4194304.0\n", "kept");
+    EXPECT_EQ(r.status, 0) << r.err;
+    const std::string h = twodof::testing::read_text_file(dir / "kept" / "controller.h");
+    EXPECT_NE(h.find("y_full_scale = 2.0 and u_full_scale = 4194304.0"), std::string::npos) << h.substr(0, 1200);
+    EXPECT_NE(h.find("y_full_scale given; u_full_scale given"), std::string::npos) << h.substr(0, 1200);
+  }
+  {
+    std::string t = table;
+    t.replace(t.find("y_full_scale = 2.0"), 18, "y_full_scale = 1.1");
+    const auto r = run(plant + t + "u_full_scale = 4194304.0\n", "warned");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("twodof: warning: controller.y_full_scale: 1.1 holds the loop's peak"), std::string::npos) << r.err;
+  }
+  {
+    const auto r = run(table + "u_full_scale = 8192.0\n", "no_plant");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("twodof: error: controller.u_full_scale: breaks the headroom rule", 0), 0u) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "no_plant"));
+  }
+}
