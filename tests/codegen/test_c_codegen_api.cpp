@@ -341,6 +341,7 @@ SwitchingPiParams spi_params() {
   SwitchingPiParams p;
   p.delta = 1.1; p.mu = 3.0; p.delta1 = 0.9; p.mu1 = 2.0; p.gamma1 = 0.3; p.gamma2 = -0.25; p.Ts = 0.01;
   p.u_min = -0.8; p.u_max = 0.85;
+  p.u_full_scale = 4.0;  // Q31 headroom rule (docs/runtime.md rule 4): delta up to 2.5 (spi_retuned); a power of two keeps the binades
   return p;
 }
 
