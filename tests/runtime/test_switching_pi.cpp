@@ -258,12 +258,14 @@ TEST(RuntimeSwitchingPi, ResetToStartsAtRest) {
       EXPECT_EQ(C.last_output(), 0.7);
       EXPECT_NEAR(C.compute(1000.0 + e0, 1000.0), 0.7, 1e-12) << e0;
     }
-    p.u_min = -4.0; p.u_max = 4.0; p.y_full_scale = 4000.0; p.u_full_scale = 10.0;
+    // Q31 headroom rule (docs/runtime.md rule 4): G1's direct term delta e reaches 0.8 x 4000 A
+    p.u_min = -4.0; p.u_max = 4.0; p.y_full_scale = 4000.0; p.u_full_scale = 4096.0;
     SwitchingPi<Q31> Q(p);
     ASSERT_TRUE(Q.status().ok());
     for (double e0 : {3.0, -3.0}) {  // (an outer band's G2 term, 300 A, is beyond any Q31 full scale of u)
-      Q.reset(Q31::from_double(0.07), Q31::from_double((1000.0 + e0) / 4000.0), Q31::from_double(0.25));
-      EXPECT_NEAR(Q.compute(Q31::from_double((1000.0 + e0) / 4000.0), Q31::from_double(0.25)).to_double(), 0.07, 1e-8) << e0;
+      Q.reset(Q31::from_double(0.7 / 4096.0), Q31::from_double((1000.0 + e0) / 4000.0), Q31::from_double(0.25));
+      EXPECT_NEAR(Q.compute(Q31::from_double((1000.0 + e0) / 4000.0), Q31::from_double(0.25)).to_double() * 4096.0, 0.7,
+                  1e-5) << e0;
     }
     C.reset(5.0, 1000.0, 1000.0);  // beyond no limit: u0 itself
     EXPECT_EQ(C.last_output(), 5.0);
