@@ -16,6 +16,7 @@
 #include <iostream>
 #include <sstream>
 #include <optional>
+#include <regex>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -87,20 +88,41 @@ struct Generated {
   std::vector<std::string> warnings;  ///< the verdict's, printed once the files are written
 };
 
+}  // namespace
+
+SpecError codegen_design_error(const std::string& what) {
+  for (const std::string key : {"y_full_scale", "u_full_scale", "u_min", "u_max"}) {
+    if (what.rfind(key + ": ", 0) != 0) continue;
+    // the runtime names the full scales bare; a design's are set in [codegen]
+    const std::string problem =
+        std::regex_replace(what.substr(key.size() + 2), std::regex("\\b[uy]_full_scale\\b"), "codegen.$&");
+    return SpecError(field_name(key.find("full_scale") != std::string::npos ? "codegen" : "simulation", key), problem);
+  }
+  return SpecError("design", what);
+}
+
+namespace {
+
 template <class F>
 auto as_spec_error(const std::string& where, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const std::invalid_argument& e) {
-    // a designed controller's Q31 full scales are [codegen]'s keys: the error names them there
     const std::string what = e.what();
-    // (a given controller's are [controller]'s)
+    if (where == "design") throw codegen_design_error(what);
+    // a given controller's Q31 full scales are [controller]'s keys
     for (const char* fs : {"y_full_scale: ", "u_full_scale: "})
-      if ((where == "design" || where == "controller") && what.rfind(fs, 0) == 0)
-        throw SpecError(field_name(where == "design" ? "codegen" : where, std::string(fs, std::strlen(fs) - 2)),
-                        what.substr(std::strlen(fs)));
+      if (where == "controller" && what.rfind(fs, 0) == 0)
+        throw SpecError(field_name(where, std::string(fs, std::strlen(fs) - 2)), what.substr(std::strlen(fs)));
     throw SpecError(where, what);
   }
+}
+
+// A full scale as the message gives it (4096, 1.024e+06).
+std::string fs_number(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
 }
 
 /// Code for a loop that will not be stable is refused (control/verdict.hpp: the loop as the
@@ -128,12 +150,14 @@ std::vector<std::string> judge_given(const std::optional<PlantSpec>& plant, cons
   return refuse_unstable(v, where, allow_unstable);
 }
 
-/// Q31 full scales of a Pid2 (issue 15 sec. 3) from its loop run in double (ts, at p.Ts): every
+/// Q31 full scales of a controller (issue 15 sec. 3; Pid2Params, RstRuntimeParams,
+/// SwitchingPiParams or SmithRuntimeParams) from its loop run in double (ts, at p.Ts): every
 /// signal and internal state's peak (codegen/q31_scaling.hpp).  Full scales that table t (where:
 /// [codegen] of a design, [controller] of a given one) does not give are computed; given ones
 /// are kept, refused (one line, naming the key) when they cannot hold a peak and warned about
 /// without the margin.  The origin's notes say what was computed.
-void scale_loop_q31(runtime::Pid2Params& p, const sim::TimeSeries& ts, const toml::table& t, const std::string& where,
+template <class Params>
+void scale_loop_q31(Params& p, const sim::TimeSeries& ts, const toml::table& t, const std::string& where,
                     codegen::COrigin& origin, std::vector<std::string>& warnings) {
   const bool gy = t.contains("y_full_scale"), gu = t.contains("u_full_scale");
   const double y_given = gy ? positive_number(t, "y_full_scale", where) : 0.0;
@@ -142,6 +166,13 @@ void scale_loop_q31(runtime::Pid2Params& p, const sim::TimeSeries& ts, const tom
   p.y_full_scale = gy ? y_given : need.y_full_scale;
   p.u_full_scale = gu ? positive_number(t, "u_full_scale", where) : need.u_full_scale;
   const codegen::Q31ScaleCheck c = codegen::check_full_scales(need, p.y_full_scale, p.u_full_scale);
+  // a limit beyond the full scale: the other field that can fix it (a design's limits are
+  // [simulation]'s)
+  const bool limit = need.u_peak_of == "u_min" || need.u_peak_of == "u_max";
+  if (c.refused && c.field == "u_full_scale" && limit)
+    throw SpecError(field_name(where, c.field), c.problem + ", or bring " +
+                                                    field_name(where == "codegen" ? "simulation" : where, need.u_peak_of) +
+                                                    " inside it");
   if (c.refused) throw SpecError(field_name(where, c.field), c.problem);
   if (!c.field.empty()) warnings.push_back(field_name(where, c.field) + ": " + c.problem);
   origin.notes += (origin.notes.empty() ? "" : "; ") + codegen::scaling_note(need, gy, gu);
@@ -170,6 +201,18 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
     plant = load_plant(*pt);
     origin.plant = plant->G.str();
   }
+  // Q31 on a [plant]: the loop at the table's sampling and limits, [simulation]'s signals
+  const auto table_loop = [&](const AnyController& C) {
+    DesignOutcome given;
+    given.controller = C;
+    toml::table st;  // [simulation], sampled at the table's Ts
+    if (const toml::table* x = optional_table(spec, "simulation", "")) st = *x;
+    st.insert_or_assign("Ts", s.Ts);
+    SimulationSpec ss = load_simulation(&st, given);
+    ss.scenario.Ts = s.Ts; ss.scenario.u_min = s.u_min; ss.scenario.u_max = s.u_max;
+    if (const auto m = optional_string(t, "discretization", where)) ss.scenario.discretization = method_from_string(*m);
+    return as_spec_error("simulation", [&] { return sim::simulate(simulation_plant(*plant), *given.controller, ss.scenario); });
+  };
   const auto reject = [&](std::initializer_list<const char*> keys) {
     for (const char* k : keys)
       if (t.contains(k)) throw SpecError(field_name(where, k), "not a field of form \"" + form + "\"");
@@ -192,20 +235,7 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
     if (const auto aw = optional_string(t, "anti_windup", where))
       p.anti_windup = anti_windup(*aw, field_name(where, "anti_windup"));
     p.y_full_scale = ys; p.u_full_scale = us;
-    if (type == codegen::CType::q31 && plant) {
-      // the loop on [plant] at the table's sampling and limits, [simulation]'s signals
-      DesignOutcome given;
-      given.controller = AnyController{C};
-      toml::table st;  // [simulation], sampled at the table's Ts
-      if (const toml::table* x = optional_table(spec, "simulation", "")) st = *x;
-      st.insert_or_assign("Ts", s.Ts);
-      SimulationSpec ss = load_simulation(&st, given);
-      ss.scenario.Ts = s.Ts; ss.scenario.u_min = s.u_min; ss.scenario.u_max = s.u_max;
-      if (const auto m = optional_string(t, "discretization", where)) ss.scenario.discretization = method_from_string(*m);
-      const sim::TimeSeries ts = as_spec_error(
-          "simulation", [&] { return sim::simulate(simulation_plant(*plant), *given.controller, ss.scenario); });
-      scale_loop_q31(p, ts, t, where, origin, g.warnings);
-    }
+    if (type == codegen::CType::q31 && plant) scale_loop_q31(p, table_loop(AnyController{C}), t, where, origin, g.warnings);
     g.files = as_spec_error(where, [&] { return codegen::generate_c(p, type, g.name, origin); });
   } else if (form == "rst") {
     reject({"Kp", "Ki", "Kd", "Tf", "b", "c", "Tt", "rate_max", "discretization"});
@@ -216,16 +246,18 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
     r.T = required_number_array(t, "T", where);
     r.Ao = optional_number_array(t, "Ao", where).value_or(std::vector<double>{});
     r.Ts = s.Ts; r.u_min = s.u_min; r.u_max = s.u_max;
-    {
-      const Rst K = as_spec_error(where, [&] { return rst(Polynomial(r.R), Polynomial(r.S), Polynomial(r.T), r.Ts); });
-      g.warnings = judge_given(plant, K, t, where, r.Ts, allow_unstable);
-    }
+    const Rst K = as_spec_error(where, [&] { return rst(Polynomial(r.R), Polynomial(r.S), Polynomial(r.T), r.Ts); });
+    g.warnings = judge_given(plant, K, t, where, r.Ts, allow_unstable);
     r.y_full_scale = ys; r.u_full_scale = us;
     if (const auto aw = optional_string(t, "anti_windup", where)) {
       if (*aw != "observer" && *aw != "none")
         throw SpecError("controller.anti_windup", "must be observer or none for form \"rst\", got \"" + *aw + "\"");
       r.anti_windup = *aw == "observer";
     }
+    // (sim/ runs the Rst with Ao = z^N: the same loop as the code's law until a given Ao or
+    // anti_windup = "none" meets a limit; the code's law is replayed on that loop's signals)
+    if (type == codegen::CType::q31 && plant)
+      scale_loop_q31(r, table_loop(AnyController{K}), t, where, origin, g.warnings);
     g.files = as_spec_error(where, [&] { return codegen::generate_c(r, type, g.name, origin); });
   } else if (form == "switching-pi") {
     reject({"Kp", "Ki", "Kd", "Tf", "b", "c", "R", "S", "T", "Ao", "rate_max"});
@@ -244,6 +276,7 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
     if (const auto aw = optional_string(t, "anti_windup", where))
       p.anti_windup = anti_windup(*aw, field_name(where, "anti_windup"));
     p.y_full_scale = ys; p.u_full_scale = us;
+    if (type == codegen::CType::q31 && plant) scale_loop_q31(p, table_loop(AnyController{C}), t, where, origin, g.warnings);
     g.files = as_spec_error(where, [&] { return codegen::generate_c(p, type, g.name, origin); });
   } else {
     throw SpecError("controller.form", "must be pid2, rst or switching-pi, got \"" + form + "\"");
@@ -251,9 +284,10 @@ Generated from_controller_table(const toml::table& spec, const toml::table& t, c
   return g;
 }
 
-/// A designed Pid2's Q31 full scales (scale_loop_q31) from the loop of [simulation] (its
+/// A designed controller's Q31 full scales (scale_loop_q31) from the loop of [simulation] (its
 /// reference and disturbances) run in double.
-void scale_q31(runtime::Pid2Params& p, const DesignedSpec& d, const toml::table& ct, codegen::COrigin& origin,
+template <class Params>
+void scale_q31(Params& p, const DesignedSpec& d, const toml::table& ct, codegen::COrigin& origin,
                std::vector<std::string>& warnings) {
   const SimulationSpec ss = load_simulation(optional_table(d.spec, "simulation", ""), d.design);
   const sim::TimeSeries ts =
@@ -296,10 +330,12 @@ Generated from_design(const toml::table& spec, codegen::CType type, bool allow_u
   } else if (const auto* sw = std::get_if<SwitchingPi>(&C)) {
     runtime::SwitchingPiParams p = runtime_params(*sw, s.u_min, s.u_max, s.method);
     p.y_full_scale = ys; p.u_full_scale = us;
+    if (type == codegen::CType::q31) scale_q31(p, d, ct, origin, g.warnings);
     g.files = as_spec_error("design", [&] { return codegen::generate_c(p, type, g.name, origin); });
   } else if (const auto* sm = std::get_if<SmithPredictor>(&C); sm && !sm->two_dof()) {
     codegen::SmithRuntimeParams p = codegen::smith_runtime_params(*sm);
     p.u_min = s.u_min; p.u_max = s.u_max; p.y_full_scale = ys; p.u_full_scale = us;
+    if (type == codegen::CType::q31) scale_q31(p, d, ct, origin, g.warnings);
     g.files = as_spec_error("design", [&] { return codegen::generate_c(p, type, g.name, origin); });
   } else {
     // an Rst, or a 2DOF Smith predictor as its equivalent RST
@@ -308,6 +344,9 @@ Generated from_design(const toml::table& spec, codegen::CType type, bool allow_u
     codegen::RstRuntimeParams r =
         rst ? codegen::rst_runtime_params(*rst) : codegen::rst_runtime_params(std::get<SmithPredictor>(C));
     r.u_min = s.u_min; r.u_max = s.u_max; r.y_full_scale = ys; r.u_full_scale = us;
+    // the loop's peaks of the RST the code runs (a 2DOF predictor's equivalent RST is the tap
+    // form's saturated law, so it runs the simulated loop exactly)
+    if (type == codegen::CType::q31) scale_q31(r, d, ct, origin, g.warnings);
     // The equivalent RST carries the factor A of the plant model, ill-conditioned near z = 1
     // in powers of z (cond ~4e8 for examples/001_smith_rst.toml); runtime::Rst's delta form
     // keeps it.  Float and Q31 are emitted when the code, run on the predictor's own model
@@ -321,7 +360,11 @@ Generated from_design(const toml::table& spec, codegen::CType type, bool allow_u
         << " samples) y deviates from double by " << dev.y << " of the step";
       if (!(dev.y <= codegen::kModelLoopDeviationLimit))
         throw SpecError("--type", "the 2DOF Smith predictor in " + std::string(codegen::to_string(type)) + " " +
-                                      m.str() + ", more than 1e-4; use --type double" +
+                                      m.str() + ", more than 1e-4" +
+                                      (type == codegen::CType::q31 ? " at y_full_scale " + fs_number(r.y_full_scale) +
+                                                                         ", u_full_scale " + fs_number(r.u_full_scale)
+                                                                   : std::string()) +
+                                      "; use --type double" +
                                       (type == codegen::CType::q31 ? " or other [codegen] full scales" : ""));
       measured = m.str();
       origin.notes += (origin.notes.empty() ? "" : "; ") + measured;

@@ -62,6 +62,11 @@ std::vector<report::OutputFile> codegen_files(const toml::table& spec, const std
                                               bool allow_unstable,
                                               std::vector<std::string>* warnings = nullptr,
                                               std::string* realization = nullptr);
+/// runtime::derive's refusal "field: problem" of a designed controller's code, named where the
+/// user sets the field: the Q31 full scales are [codegen]'s keys, the limits [simulation]'s
+/// (every designed controller takes u_min, u_max from there), and a full scale the problem
+/// mentions is named as [codegen]'s too; anything else stays "design".
+SpecError codegen_design_error(const std::string& what);
 
 int design_command(const DesignArgs& a);
 int analyze_command(const AnalyzeArgs& a);

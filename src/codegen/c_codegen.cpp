@@ -20,8 +20,14 @@
 
 #include "twodof/lti/discretize.hpp"
 #include "twodof/runtime/rst.hpp"
+#include "runtime_params.hpp"
 
 namespace twodof::codegen {
+
+using detail::kSmithMaxLag;
+using detail::kSmithMaxTaps;
+using detail::rst_params_n;
+using detail::with_rst_order;
 
 CType ctype_from_string(const std::string& name) {
   if (name == "double") return CType::f64;
@@ -564,30 +570,6 @@ std::string rst_realization_text(const RstRealization& r) {
   return o.str();
 }
 
-template <int N>
-runtime::RstParams<N> rst_params_n(const RstRuntimeParams& spec) {
-  runtime::RstParams<N> p;
-  const auto pad = [](const std::vector<double>& v, double* out, const char* what) {
-    if (static_cast<int>(v.size()) > N + 1)
-      throw std::invalid_argument(std::string(what) + ": degree exceeds deg R (not causal)");
-    const int off = N + 1 - static_cast<int>(v.size());
-    for (int i = 0; i <= N; ++i) out[i] = i < off ? 0.0 : v[i - off];
-  };
-  pad(spec.R, p.R, "R");
-  pad(spec.S, p.S, "S");
-  pad(spec.T, p.T, "T");
-  if (!spec.Ao.empty()) {
-    if (static_cast<int>(spec.Ao.size()) != N + 1)
-      throw std::invalid_argument("Ao: degree must equal deg R = " + std::to_string(N));
-    pad(spec.Ao, p.Ao, "Ao");
-  }
-  p.Ts = spec.Ts; p.u_min = spec.u_min; p.u_max = spec.u_max;
-  p.y_full_scale = spec.y_full_scale; p.u_full_scale = spec.u_full_scale;
-  p.anti_windup = spec.anti_windup;
-  p.form = spec.form;
-  return p;
-}
-
 template <class T, int N>
 CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& origin) {
   const runtime::RstParams<N> p = rst_params_n<N>(spec);
@@ -889,7 +871,6 @@ CFiles switching_pi_files(const runtime::SwitchingPiParams& p, const Api& api, c
 
 // ---- Smith predictor -----------------------------------------------------------------------
 
-constexpr int kSmithMaxTaps = 64, kSmithMaxLag = 1023;
 
 // runtime::Smith (runtime/smith.hpp): compute() stores e at the ring's head (the 2DOF
 // predictor: y and r) and sums the non-zero u taps (-F on the past v with anti-windup, else on
@@ -902,28 +883,9 @@ constexpr int kSmithMaxTaps = 64, kSmithMaxLag = 1023;
 template <class T>
 CFiles smith_files(const SmithRuntimeParams& sp, const Api& api, const COrigin& origin) {
   using tr = runtime::scalar_traits<T>;
-  using P = runtime::SmithParams<kSmithMaxTaps>;
-  auto rp = std::make_unique<P>();
   int max_lag = 0;
-  const auto fill = [&](const std::vector<runtime::SmithTap>& v, runtime::SmithTap* out, int& n, const char* what) {
-    if (v.size() > static_cast<std::size_t>(kSmithMaxTaps))
-      throw std::invalid_argument(std::string(what) + ": more than " + std::to_string(kSmithMaxTaps) + " taps");
-    for (const runtime::SmithTap& t : v) {
-      if (t.lag > kSmithMaxLag)
-        throw std::invalid_argument(std::string(what) + ": lag " + std::to_string(t.lag) +
-                                    " exceeds codegen's limit of " + std::to_string(kSmithMaxLag));
-      max_lag = std::max(max_lag, t.lag);
-      out[n++] = t;
-    }
-  };
-  fill(sp.F, rp->F, rp->nF, "F");
-  fill(sp.H, rp->H, rp->nH, "H");
-  fill(sp.G, rp->G, rp->nG, "G");
-  fill(sp.GT, rp->GT, rp->nGT, "GT");
+  const std::unique_ptr<detail::SmithParamsMax> rp = detail::smith_params(sp, max_lag);
   const bool two = rp->nGT > 0;  // as runtime::Smith: GT on r and -G on y, else G on e
-  rp->Ts = sp.Ts; rp->u_min = sp.u_min; rp->u_max = sp.u_max;
-  rp->y_full_scale = sp.y_full_scale; rp->u_full_scale = sp.u_full_scale;
-  rp->anti_windup = sp.anti_windup;
   // validation exactly as the runtime's (its status names the field)
   require(std::make_unique<runtime::Smith<T, kSmithMaxTaps, kSmithMaxLag + 1>>(*rp)->status());
   int cap = 2;
@@ -1082,16 +1044,6 @@ std::vector<double> rst_model_loop(const RstRuntimeParams& r, const SmithPredict
   }
   for (double& v : y) v /= step;
   return y;
-}
-
-// f(std::integral_constant<int, N>{}) for the RST order N = deg: runtime::Rst<T, N> takes its
-// order at compile time, so every use of it here goes through this one dispatch.
-template <int N = 0, class F>
-decltype(auto) with_rst_order(int deg, F&& f) {
-  if (deg > 16) throw std::invalid_argument("R: degree " + std::to_string(deg) + " exceeds codegen's limit of 16");
-  if constexpr (N < 16)
-    if (deg != N) return with_rst_order<N + 1>(deg, std::forward<F>(f));
-  return f(std::integral_constant<int, N>{});
 }
 
 template <int N>

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "commands.hpp"
 #include "common/run_command.hpp"
 #include "twodof/control/to_rst.hpp"
 #include "twodof/design/linear_motor.hpp"
@@ -88,10 +89,11 @@ TEST(CodegenCommand, SwitchingPiOfThePmsmExample) {
     EXPECT_NE(c.find("u in [-8, 8]"), std::string::npos);  // the limits of [simulation]
     EXPECT_NE(c.find("controller_band("), std::string::npos);
   }
-  // Q31 needs full scales: [codegen] (rpm and A), and bumpless from [design]
+  // Q31: y_full_scale given in [codegen] (rpm), u_full_scale computed from the loop (the
+  // bumpless shift keeps k2 gamma y + x2 near 635 A: 1024), and bumpless from [design]
   std::string text = twodof::testing::read_text_file(example("004_pmsm_speed.toml"));
   text.replace(text.find("gamma2 = -10.0"), 14, "gamma2 = -10.0\nband_switch = \"bumpless\"");
-  text += "\n[codegen]\nname = \"speed_pi\"\ny_full_scale = 4096.0\nu_full_scale = 512.0\n";
+  text += "\n[codegen]\nname = \"speed_pi\"\ny_full_scale = 4096.0\n";
   const std::string c = codegen_ok(write_spec(dir, text).string(), "q31", dir / "q31", "speed_pi");
   EXPECT_NE(c.find("band switch bumpless"), std::string::npos);
   EXPECT_NE(c.find("q31_neg"), std::string::npos);
@@ -106,8 +108,8 @@ TEST(CodegenCommand, SwitchingPiFromControllerTableAndSmithFromDesign) {
   // the 1DOF Smith predictor (bilinear inner design) in tap form; the 2DOF one as its RST.
   // Float and Q31 are decided from the measured deviation on the predictor's model loop
   // (codegen::rst_deviation_on_model, limit 1e-4): float (delta form) is emitted and says its
-  // deviation; Q31 at the default full scales of 1 is refused in one line: it breaks the
-  // headroom rule (docs/runtime.md rule 4), named as [codegen]'s u_full_scale.
+  // deviation; Q31 at the full scales computed from the loop (y 2, u 2048) is refused in one
+  // line by that deviation, 6.4e-3 of the step.
   EXPECT_NE(codegen_ok(example("001_smith.toml"), "double", dir / "smith").find("runtime::Smith"), std::string::npos);
   EXPECT_NE(codegen_ok(example("001_smith_rst.toml"), "double", dir / "smith_rst").find("runtime::Rst"), std::string::npos);
   {
@@ -126,7 +128,9 @@ TEST(CodegenCommand, SwitchingPiFromControllerTableAndSmithFromDesign) {
     const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type q31 --out " +
                                out.string());
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("twodof: error: codegen.u_full_scale: breaks the headroom rule"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("twodof: error: --type: the 2DOF Smith predictor in q31 on the predictor's model loop"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("more than 1e-4 at y_full_scale 2, u_full_scale 2048"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
@@ -363,5 +367,152 @@ TEST(CodegenCommand, Pid2Q31GivenFullScalesOfAControllerTable) {
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(r.err.rfind("twodof: error: controller.u_full_scale: breaks the headroom rule", 0), 0u) << r.err;
     EXPECT_FALSE(fs::exists(dir / "no_plant"));
+  }
+}
+
+// Issue 15 sec. 3 for every designed controller: `codegen --type q31` of 001's RST designs
+// (the worked example and the dead-beat observer: delta form; the bilinear Dc(z): coefficient
+// form), 001's 1DOF Smith predictor (tap form) and 004's switching PI computes the full scales
+// from the loop of [simulation] (before: [codegen]'s default of 1, refused), states the scaling
+// of every input, output and state in the header, and the C compiles under the strict flags.
+// Given full scales below a peak are refused (one line naming [codegen]'s key, exit 2, nothing
+// written), ones without the margin warned about; a limit beyond a given u_full_scale names
+// both fields.
+namespace {
+
+void expect_compiles_strict(const fs::path& c_file) {
+  const auto r = run_command(std::string(TWODOF_C_COMPILER) +
+                             " -std=c99 -Wall -Wextra -Wconversion -Wdouble-promotion -pedantic -Werror -c " +
+                             c_file.string() + " -o " + (c_file.parent_path() / "strict.o").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+}  // namespace
+
+TEST(CodegenCommand, Q31FullScalesOfEveryDesignedController) {
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
+  const std::pair<const char*, const char*> cases[] = {
+      {"001_rst_worked_example.toml", "runtime::Rst"}, {"001_rst_deadbeat_observer.toml", "runtime::Rst"},
+      {"001_bilinear.toml", "runtime::Rst"}, {"001_smith.toml", "runtime::Smith"},
+      {"004_pmsm_speed.toml", "runtime::SwitchingPi"}};
+  for (const auto& [file, form] : cases) {
+    const fs::path out = dir / file;
+    const std::string c = codegen_ok(example(file), "q31", out);
+    EXPECT_NE(c.find(form), std::string::npos) << file;
+    expect_compiles_strict(out / "controller.c");
+    const std::string h = twodof::testing::read_text_file(out / "controller.h");
+    EXPECT_NE(h.find("Q31 full scales: y_full_scale computed from the loop's peak"), std::string::npos) << h.substr(0, 1500);
+    EXPECT_NE(h.find("u_full_scale computed from the"), std::string::npos) << h.substr(0, 1500);
+    EXPECT_NE(h.find("Units (Q31): r = raw 2^-31 y_full_scale, likewise y, and u = raw 2^-31 u_full_scale"),
+              std::string::npos) << h.substr(0, 1500);
+    EXPECT_NE(h.find("State scaling (Q31):"), std::string::npos) << file;
+  }
+  {
+    // the numbers of docs/runtime.md: 004 takes y 4096 rpm (the 2000 rpm reference) and u 1024 A
+    // (its v reaches 455 A in the outer band's kick); 001's RST u 1024 by the headroom rule
+    const std::string h = twodof::testing::read_text_file(dir / "004_pmsm_speed.toml" / "controller.h");
+    EXPECT_NE(h.find("y_full_scale = 4096.0 and u_full_scale = 1024.0"), std::string::npos) << h.substr(0, 1500);
+    const std::string r = twodof::testing::read_text_file(dir / "001_rst_worked_example.toml" / "controller.h");
+    EXPECT_NE(r.find("y_full_scale = 2.0 and u_full_scale = 1024.0"), std::string::npos) << r.substr(0, 1500);
+  }
+  const auto run = [&](const char* file, const std::string& codegen_table, const char* out) {
+    const std::string text = twodof::testing::read_text_file(example(file)) + "\n[codegen]\n" + codegen_table;
+    return run_command(cli() + " codegen " + write_spec(dir, text).string() + " --lang c --type q31 --out " +
+                       (dir / out).string());
+  };
+  for (const auto& [file, table] : {std::pair{"001_rst_worked_example.toml", "u_full_scale = 256.0\n"},
+                                    std::pair{"001_smith.toml", "u_full_scale = 32.0\n"},
+                                    std::pair{"004_pmsm_speed.toml", "u_full_scale = 256.0\n"},
+                                    std::pair{"004_pmsm_speed.toml", "y_full_scale = 1024.0\n"}}) {
+    const auto r = run(file, table, "refused");
+    EXPECT_EQ(r.status, 2) << file << " " << table;
+    const std::string field = std::string(table).substr(0, 12);
+    EXPECT_EQ(r.err.rfind("twodof: error: codegen." + field + ": the loop's peak", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("the Q31 code would saturate; needs >= "), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "refused"));
+  }
+  {
+    // 004's v peaks at 455 A: 512 holds it without the margin (written, with a warning)
+    const auto r = run("004_pmsm_speed.toml", "u_full_scale = 512.0\n", "warned");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("twodof: warning: codegen.u_full_scale: 512 holds the loop's peak 454.9 (v) without the margin "
+                         "of 1.25 (codegen would use 1024)"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "warned" / "controller.c"));
+  }
+}
+
+// A limit beyond the full scale names the field where each is set: a designed controller's
+// limits are [simulation]'s, its full scales [codegen]'s (before: "design: u_max: beyond
+// u_full_scale ... (raise u_full_scale)").
+TEST(CodegenCommand, Q31LimitBeyondTheFullScaleNamesBothFields) {
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
+  // 2/((s+1)(s+2)) with RST, limits -500, 1000 never reached: the limit is the loop's peak
+  const std::string spec = "[plant]\nnum = [2.0]\nden = [1.0, 3.0, 2.0]\n[design]\nmethod = \"rst\"\nTs = 0.1\nxi = 0.8\n"
+                           "w0 = 1.5\nfast_pole = -3.0\nobserver_pole = -6.0\nintegrators = 1\n[simulation]\nhorizon = 20.0\n"
+                           "Ts = 0.1\nreference = { type = \"step\", amplitude = 5.0, at = 0.0 }\nu_min = -500.0\n"
+                           "u_max = 1000.0\n[codegen]\nu_full_scale = 512.0\n";
+  const auto r = run_command(cli() + " codegen " + write_spec(dir, spec).string() + " --lang c --type q31 --out " +
+                             (dir / "out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("twodof: error: codegen.u_full_scale: the loop's peak 1000 (u_max) exceeds it (512)", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("or bring simulation.u_max inside it"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // runtime::derive's own refusal of a designed controller, named where the user sets each field
+  const twodof::cli::SpecError e = twodof::cli::codegen_design_error(
+      "u_max: beyond u_full_scale: Q31 would clip the limit to the full scale (raise u_full_scale)");
+  EXPECT_STREQ(e.what(), "simulation.u_max: beyond codegen.u_full_scale: Q31 would clip the limit to the full scale "
+                         "(raise codegen.u_full_scale)");
+  EXPECT_STREQ(twodof::cli::codegen_design_error("u_full_scale: breaks the headroom rule").what(),
+               "codegen.u_full_scale: breaks the headroom rule");
+  EXPECT_STREQ(twodof::cli::codegen_design_error("Ts: must be positive").what(), "design: Ts: must be positive");
+}
+
+// A [controller] table of any form on a [plant] is scaled on its loop as a design is (before:
+// pid2 only): the switching PI of 004 given by its gains, and an RST given by R, S, T (the RST
+// design of 2/((s+1)(s+2)) at Ts 0.1, from `twodof design --json`).
+TEST(CodegenCommand, Q31FullScalesOfControllerTablesOnAPlant) {
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
+  const std::string motor = twodof::testing::read_text_file(example("004_pmsm_speed.toml"));
+  const std::string plant_and_sim = motor.substr(motor.find("[plant]"), motor.find("[design]") - motor.find("[plant]")) +
+                                    motor.substr(motor.find("[simulation]"));
+  const std::string spi = "\n[controller]\nform = \"switching-pi\"\ndelta = 0.08\nmu = 23.0\ndelta1 = 0.04\nmu1 = 14.0\n"
+                          "gamma1 = 10.0\ngamma2 = -10.0\nTs = 1.0e-4\nu_min = -8.0\nu_max = 8.0\n";
+  const auto run = [&](const std::string& text, const char* out) {
+    return run_command(cli() + " codegen " + write_spec(dir, text).string() + " --lang c --type q31 --out " +
+                       (dir / out).string());
+  };
+  {
+    const auto r = run(plant_and_sim + spi, "spi");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string h = twodof::testing::read_text_file(dir / "spi" / "controller.h");
+    EXPECT_NE(h.find("y_full_scale = 4096.0 and u_full_scale = 1024.0"), std::string::npos) << h.substr(0, 1500);
+    EXPECT_NE(h.find("u_full_scale computed from the loop's peak 451 in v"), std::string::npos) << h.substr(0, 1500);
+    expect_compiles_strict(dir / "spi" / "controller.c");
+  }
+  {
+    const auto r = run(plant_and_sim + spi + "u_full_scale = 256.0\n", "spi_refused");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("twodof: error: controller.u_full_scale: the loop's peak 451 (v) exceeds it (256)", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "spi_refused"));
+  }
+  {
+    const std::string rst = "[plant]\nnum = [2.0]\nden = [1.0, 3.0, 2.0]\n[simulation]\nhorizon = 20.0\n"
+                            "reference = { type = \"step\", amplitude = 5.0, at = 0.0 }\n[controller]\nform = \"rst\"\n"
+                            "R = [1.0, -1.2346543506516152, 0.23465435065161516]\n"
+                            "S = [10.373061467913873, -17.83703644848487, 7.699599644257332]\n"
+                            "T = [1.1574572677496406, -1.2704520336452036, 0.3486194295819036]\nTs = 0.1\n";
+    const auto r = run(rst, "rst");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string h = twodof::testing::read_text_file(dir / "rst" / "controller.h");
+    EXPECT_NE(h.find("Q31 full scales: y_full_scale computed from the loop's peak |r|, |y| = 5"), std::string::npos)
+        << h.substr(0, 1500);
+    EXPECT_NE(h.find("y_full_scale = 8.0 and u_full_scale = 256.0"), std::string::npos) << h.substr(0, 1500);
+    expect_compiles_strict(dir / "rst" / "controller.c");
   }
 }

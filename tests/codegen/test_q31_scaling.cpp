@@ -179,3 +179,284 @@ TEST(Q31Scaling, TheLinearMotorAndPmsmControllersAgainstDouble) {
     EXPECT_LT(std::fabs(d.final_q31 - d.final_double) / d.peak, 1e-5);
   }
 }
+
+// ---- every controller codegen emits (issue 15 sec. 3): the Rst in both realizations, the
+// switching PI, the Smith predictor's tap form (1DOF and 2DOF) and the 2DOF predictor's
+// equivalent RST, each on its example of papers 001/004 and on a plant of this test's own (not
+// an example).  The loop is the SPEC's [simulation] run in double (as codegen runs it); the
+// full scales computed from it are powers of two holding every peak with the margin and the
+// headroom rule; the runtime's Q31 controller at those full scales, replayed on the loop, stays
+// within 1e-5 of the peak |u| of the double controller (the line printed is the figure of
+// docs/runtime.md); full scales below a peak are refused, ones without the margin warned about.
+#include "../../src/codegen/runtime_params.hpp"
+
+namespace {
+
+struct DesignedLoop {
+  twodof::cli::DesignedSpec d;
+  sim::TimeSeries ts;
+  double u_min = -HUGE_VAL, u_max = HUGE_VAL;
+};
+
+DesignedLoop designed_loop(twodof::cli::DesignedSpec d) {
+  DesignedLoop L;
+  const toml::table* st = twodof::cli::optional_table(d.spec, "simulation", "");
+  const twodof::cli::SimulationSpec ss = twodof::cli::load_simulation(st, d.design);
+  L.ts = sim::simulate(twodof::cli::simulation_plant(d.plant), *d.design.controller, ss.scenario);
+  L.u_min = ss.scenario.u_min;
+  L.u_max = ss.scenario.u_max;
+  L.d = std::move(d);
+  return L;
+}
+DesignedLoop example_loop(const char* file) {
+  return designed_loop(twodof::cli::run_design_file(std::string(TWODOF_SOURCE_DIR) + "/examples/" + file));
+}
+DesignedLoop own_loop(const char* spec) { return designed_loop(twodof::cli::run_design(toml::parse(spec))); }
+
+// plants of this test's own: 2/((s+1)(s+2)) with RST; a 1500 -> -800 rpm PMSM with four times
+// 004's inertia; 1/((5s+1)(s+1)) e^-2s with the bilinear Smith; 1/((3s+1)(s+1)) e^-0.6s with
+// the RST Smith (2DOF)
+constexpr const char* kOwnRst = R"(
+[plant]
+num = [2.0]
+den = [1.0, 3.0, 2.0]
+[design]
+method = "rst"
+Ts = 0.1
+xi = 0.8
+w0 = 1.5
+fast_pole = -3.0
+observer_pole = -6.0
+integrators = 1
+[simulation]
+horizon = 20.0
+Ts = 0.1
+reference = { type = "step", amplitude = 5.0, at = 0.0 }
+disturbance = { type = "step", amplitude = 0.5, at = 10.0 }
+u_min = -20.0
+u_max = 20.0
+)";
+constexpr const char* kOwnPmsm = R"(
+[plant]
+model = "pmsm"
+Ls = 0.62e-3
+R = 0.89
+pole_pairs = 4
+psi_f = 0.0105
+J = 2.0e-4
+B = 2.0e-5
+Ts = 1.0e-4
+V_dc = 24.0
+[design]
+method = "pmsm-cascade"
+xi = 0.8
+rise_time = 0.02
+gamma1 = 20.0
+gamma2 = -20.0
+[simulation]
+horizon = 0.4
+Ts = 1.0e-4
+reference = { type = "schedule", times = [0.0, 0.2], values = [1500.0, -800.0] }
+disturbance = { type = "step", amplitude = 0.1, at = 0.1 }
+u_min = -6.0
+u_max = 6.0
+)";
+constexpr const char* kOwnSmith = R"(
+[plant]
+num = [1.0]
+den = [5.0, 6.0, 1.0]
+delay = 2.0
+[design]
+method = "smith"
+inner = "bilinear"
+Ts = 0.5
+phase_margin_deg = 50.0
+u_max = 4.0
+[simulation]
+horizon = 40.0
+Ts = 0.5
+reference = { type = "step", amplitude = 2.0, at = 0.0 }
+disturbance = { type = "step", amplitude = -0.3, at = 20.0 }
+u_min = -4.0
+u_max = 4.0
+)";
+constexpr const char* kOwnSmith2 = R"(
+[plant]
+num = [1.0]
+den = [3.0, 4.0, 1.0]
+delay = 0.6
+[design]
+method = "smith"
+inner = "rst"
+Ts = 0.2
+xi = 0.8
+w0 = 0.5
+fast_pole = -1.0
+observer_pole = -4.0
+integrators = 1
+[simulation]
+horizon = 40.0
+Ts = 0.2
+reference = { type = "step", amplitude = 3.0, at = 0.0 }
+disturbance = { type = "step", amplitude = 0.2, at = 20.0 }
+)";
+
+struct Scaled {
+  codegen::Q31Scaling s;
+  Deviation d;
+};
+
+bool power_of_two(double x) { int e = 0; return std::frexp(x, &e) == 0.5; }
+
+// The assertions every controller's scaling must meet (see the block comment above).  bound:
+// the largest |u_q31 - u_double| relative to the peak |u|: issue 15's goal of 1e-5 where the
+// resolution allows it.  Where the headroom rule sets u_full_scale three to four decades above
+// the peak |u| (|s_0| = 1200 for 001's dead-beat RST, the 2DOF Smith predictors' G taps),
+// one Q31 step of u (u_full_scale 2^-31) is already 2e-6 of the peak |u| and a few steps of
+// rounding exceed 1e-5: those cases are bounded by 1e-4 (the float goal of issue 15) and listed
+// in docs/runtime.md with their measured figure.
+void expect_scaled(const std::string& what, const Scaled& c, const sim::TimeSeries& ts, double bound = 1e-5) {
+  const codegen::Q31Scaling& s = c.s;
+  EXPECT_TRUE(power_of_two(s.y_full_scale)) << what << ": " << s.y_full_scale;
+  EXPECT_TRUE(power_of_two(s.u_full_scale)) << what << ": " << s.u_full_scale;
+  EXPECT_GE(s.y_full_scale, codegen::kQ31Margin * s.y_peak) << what;
+  EXPECT_GE(s.u_full_scale, codegen::kQ31Margin * s.u_peak) << what;
+  EXPECT_GE(s.u_full_scale, s.headroom * s.y_full_scale) << what;
+  double ry = 0.0, u = 0.0;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    ry = std::max({ry, std::fabs(ts.r[i]), std::fabs(ts.y[i])});
+    u = std::max(u, std::fabs(ts.u[i]));
+  }
+  EXPECT_GE(s.y_peak, ry) << what;
+  EXPECT_GE(s.u_peak, u) << what;
+  EXPECT_GE(s.u_peak, c.d.peak) << what << ": the double controller's own |u|";
+  std::printf("%s, y_full_scale %g, u_full_scale %g (peak %.4g in %s; headroom %.4g):\n  ", what.c_str(),
+              s.y_full_scale, s.u_full_scale, s.u_peak, s.u_peak_of.c_str(), s.headroom);
+  print("Q31 at the computed full scales", c.d);
+  EXPECT_LT(c.d.worst / c.d.peak, bound) << what;
+  std::printf("  one Q31 step of u is %.3g of the peak |u|\n", std::ldexp(s.u_full_scale, -31) / c.d.peak);
+  // a u_full_scale below the peak is refused, one holding it without the margin warned about;
+  // likewise y_full_scale
+  const double below = std::ldexp(1.0, static_cast<int>(std::floor(std::log2(s.u_peak))) - 1);
+  const codegen::Q31ScaleCheck refused = codegen::check_full_scales(s, s.y_full_scale, below);
+  EXPECT_TRUE(refused.refused) << what;
+  EXPECT_EQ(refused.field, "u_full_scale") << what;
+  EXPECT_NE(refused.problem.find(s.u_peak_of), std::string::npos) << refused.problem;
+  const codegen::Q31ScaleCheck warned = codegen::check_full_scales(s, s.y_full_scale, 1.1 * s.u_peak);
+  EXPECT_FALSE(warned.refused) << what;
+  EXPECT_EQ(warned.field, "u_full_scale") << what;
+  EXPECT_NE(warned.problem.find("without the margin"), std::string::npos) << warned.problem;
+  EXPECT_EQ(codegen::check_full_scales(s, 0.5 * s.y_peak, s.u_full_scale).field, "y_full_scale") << what;
+  EXPECT_TRUE(codegen::check_full_scales(s, s.y_full_scale, s.u_full_scale).field.empty()) << what;
+}
+
+// Rst<double> (the double controller, its own realization unless r.form forces one) and
+// Rst<Q31> at the computed full scales, on the loop.
+Scaled rst_scaled(const codegen::RstRuntimeParams& r, const sim::TimeSeries& ts, runtime::RstForm* q31_form = nullptr) {
+  const codegen::Q31Scaling s = codegen::q31_scaling(r, ts.r, ts.y, ts.u);
+  return codegen::detail::with_rst_order(static_cast<int>(r.R.size()) - 1, [&](auto n) {
+    constexpr int N = decltype(n)::value;
+    runtime::RstParams<N> p = codegen::detail::rst_params_n<N>(r);
+    runtime::Rst<double, N> D(p);
+    p.y_full_scale = s.y_full_scale; p.u_full_scale = s.u_full_scale;
+    runtime::Rst<runtime::Q31, N> Q(p);
+    EXPECT_TRUE(Q.status().ok()) << Q.status().field << ": " << Q.status().problem;
+    if (q31_form) *q31_form = Q.coeffs().form;
+    return Scaled{s, replay_deviation(D, Q, s.y_full_scale, s.u_full_scale, ts)};
+  });
+}
+
+Scaled smith_scaled(const codegen::SmithRuntimeParams& sp, const sim::TimeSeries& ts) {
+  const codegen::Q31Scaling s = codegen::q31_scaling(sp, ts.r, ts.y, ts.u);
+  int lag = 0;
+  const auto p = codegen::detail::smith_params(sp, lag);
+  using Cap = std::integral_constant<int, codegen::detail::kSmithMaxLag + 1>;
+  const auto D = std::make_unique<runtime::Smith<double, codegen::detail::kSmithMaxTaps, Cap::value>>(*p);
+  p->y_full_scale = s.y_full_scale; p->u_full_scale = s.u_full_scale;
+  const auto Q = std::make_unique<runtime::Smith<runtime::Q31, codegen::detail::kSmithMaxTaps, Cap::value>>(*p);
+  EXPECT_TRUE(Q->status().ok()) << Q->status().field << ": " << Q->status().problem;
+  return Scaled{s, replay_deviation(*D, *Q, s.y_full_scale, s.u_full_scale, ts)};
+}
+
+Scaled switching_pi_scaled(const runtime::SwitchingPiParams& p, const sim::TimeSeries& ts) {
+  const codegen::Q31Scaling s = codegen::q31_scaling(p, ts.r, ts.y, ts.u);
+  runtime::SwitchingPiParams q = p;
+  q.y_full_scale = s.y_full_scale; q.u_full_scale = s.u_full_scale;
+  runtime::SwitchingPi<double> D(p);
+  runtime::SwitchingPi<runtime::Q31> Q(q);
+  EXPECT_TRUE(Q.status().ok()) << Q.status().field << ": " << Q.status().problem;
+  return Scaled{s, replay_deviation(D, Q, s.y_full_scale, s.u_full_scale, ts)};
+}
+
+codegen::RstRuntimeParams rst_of(const DesignedLoop& L, runtime::RstForm form) {
+  codegen::RstRuntimeParams r = codegen::rst_runtime_params(std::get<Rst>(*L.d.design.controller));
+  r.u_min = L.u_min; r.u_max = L.u_max; r.form = form;
+  return r;
+}
+
+}  // namespace
+
+TEST(Q31Scaling, RstInBothRealizations) {
+  using runtime::RstForm;
+  // 001's RST designs: the Q31 code takes the delta form automatically (kappa u = 4.6e-6);
+  // the bilinear design's Dc(z) the coefficient form; the own plant's RST the coefficient form
+  for (const char* file : {"001_rst_worked_example.toml", "001_rst_deadbeat_observer.toml", "001_bilinear.toml"}) {
+    const DesignedLoop L = example_loop(file);
+    for (RstForm f : {RstForm::automatic, RstForm::coefficient, RstForm::delta}) {
+      RstForm in_force = RstForm::automatic;
+      const Scaled c = rst_scaled(rst_of(L, f), L.ts, &in_force);
+      if (f != RstForm::automatic) EXPECT_EQ(in_force, f);
+      if (f == RstForm::automatic && std::string(file) != "001_bilinear.toml") EXPECT_EQ(in_force, RstForm::delta) << file;
+      // the dead-beat observer's S reaches 1200 y_full_scale: u_full_scale 4096 to 8192 for a peak |u| of 0.88
+      const double bound = std::string(file) == "001_rst_deadbeat_observer.toml" ? 1e-4 : 1e-5;
+      expect_scaled(std::string(file) + " Rst, Q31 realization " + runtime::to_string(in_force), c, L.ts, bound);
+    }
+  }
+  const DesignedLoop L = own_loop(kOwnRst);
+  for (RstForm f : {RstForm::automatic, RstForm::delta}) {
+    RstForm in_force = RstForm::automatic;
+    const Scaled c = rst_scaled(rst_of(L, f), L.ts, &in_force);
+    if (f == RstForm::automatic) EXPECT_EQ(in_force, RstForm::coefficient);
+    expect_scaled(std::string("own plant 2/((s+1)(s+2)) Rst, Q31 realization ") + runtime::to_string(in_force), c, L.ts);
+  }
+}
+
+TEST(Q31Scaling, SwitchingPiOfThePmsmLoops) {
+  for (const auto& [what, L] : {std::pair{std::string("004_pmsm_speed.toml switching PI"), example_loop("004_pmsm_speed.toml")},
+                                std::pair{std::string("own PMSM (J 2e-4, 1500/-800 rpm) switching PI"), own_loop(kOwnPmsm)}}) {
+    runtime::SwitchingPiParams p = runtime_params(std::get<SwitchingPi>(*L.d.design.controller), L.u_min, L.u_max,
+                                                  runtime::Discretization::tustin);  // [simulation]'s default
+    const Scaled c = switching_pi_scaled(p, L.ts);
+    EXPECT_TRUE(c.s.y_peak_of == "|r - y|" || c.s.y_peak_of == "|r|, |y|") << c.s.y_peak_of;
+    // both band-switch rules; the own motor's kicks keep v and x1 near 4300 A for |u| <= 6 A
+    // (u_full_scale 8192: one Q31 step is 6.4e-7 of the peak |u|; measured 9.97e-6 and 1.1e-5)
+    const double bound = what.rfind("own", 0) == 0 ? 1e-4 : 1e-5;
+    expect_scaled(what, switching_pi_scaled(p, L.ts), L.ts, bound);
+    p.band_switch = runtime::BandSwitch::bumpless;
+    expect_scaled(what + " (bumpless)", switching_pi_scaled(p, L.ts), L.ts, bound);
+  }
+}
+
+TEST(Q31Scaling, SmithTapFormOneAndTwoDof) {
+  for (const auto& [what, L] : {std::pair{std::string("001_smith.toml 1DOF Smith"), example_loop("001_smith.toml")},
+                                std::pair{std::string("own 1/((5s+1)(s+1)) e^-2s 1DOF Smith"), own_loop(kOwnSmith)},
+                                std::pair{std::string("001_smith_rst.toml 2DOF Smith"), example_loop("001_smith_rst.toml")},
+                                std::pair{std::string("own 1/((3s+1)(s+1)) e^-0.6s 2DOF Smith"), own_loop(kOwnSmith2)}}) {
+    const SmithPredictor& P = std::get<SmithPredictor>(*L.d.design.controller);
+    codegen::SmithRuntimeParams sp = codegen::smith_runtime_params(P);
+    sp.u_min = L.u_min; sp.u_max = L.u_max;
+    EXPECT_EQ(!sp.GT.empty(), P.two_dof());
+    // 001_smith_rst's 2DOF predictor is ill-conditioned in Q31 in either form (its tap form's
+    // A factor, docs/papers.md: 2.7e-2 and 2.5e-3 of the peak |u| measured here; codegen
+    // refuses its Q31 code by the model-loop deviation, tests/codegen/test_codegen_command.cpp);
+    // bounded here so that a scaling regression shows
+    const bool ill = what.rfind("001_smith_rst", 0) == 0;
+    expect_scaled(what + " tap form", smith_scaled(sp, L.ts), L.ts, ill ? 5e-2 : (P.two_dof() ? 1e-4 : 1e-5));
+    if (P.two_dof()) {
+      // what codegen emits for it: the equivalent RST (the tap form's saturated law)
+      codegen::RstRuntimeParams r = codegen::rst_runtime_params(P);
+      r.u_min = L.u_min; r.u_max = L.u_max;
+      expect_scaled(what + " as its equivalent RST", rst_scaled(r, L.ts), L.ts, ill ? 5e-3 : 1e-4);
+    }
+  }
+}

@@ -139,6 +139,7 @@ struct scalar_traits<double> {
   static double from_double(double x) { return x; }
   static gain gain_from_double(double g, bool& ok) { ok = std::isfinite(g); return g; }
   static double to_double(double x) { return x; }
+  static double gain_to_double(gain g) { return g; }
   static bool is_finite(double x) { return finite_by_subtraction(x); }
   /// |x| in [smallest normal, largest finite]: false for 0, subnormals, +-Inf and NaN (as
   /// std::isnormal).  The one test on the normal path of a controller's compute(): its rare
@@ -171,6 +172,7 @@ struct scalar_traits<float> {
     return f;
   }
   static double to_double(float x) { return x; }
+  static double gain_to_double(gain g) { return g; }
   static bool is_finite(float x) { return finite_by_subtraction(x); }
   static bool is_normal(float x) {
     std::uint32_t b;  // the exponent field in [1, 254], as for double
@@ -191,6 +193,7 @@ struct scalar_traits<Q31> {
   static Q31 from_double(double x) { return Q31::from_double(x); }
   static gain gain_from_double(double g, bool& ok) { return Q31Gain::from_double(g, ok); }
   static double to_double(Q31 x) { return x.to_double(); }
+  static double gain_to_double(gain g) { return g.to_double(); }
   /// Every Q31 value is finite (saturation replaces overflow).
   static constexpr bool is_finite(Q31) { return true; }
   static constexpr bool is_normal(Q31) { return true; }

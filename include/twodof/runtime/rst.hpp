@@ -198,11 +198,14 @@ bool derive_delta(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
 /// them: above 1 a term saturates and v is wrong, even of the wrong sign.  The part the
 /// outputs set (-r_i u at rest) is the loop's, not a rule of the coefficients: codegen's loop
 /// peaks cover it (codegen/q31_scaling.hpp).
-template <int N>
-double rst_headroom(const RstCoeffs<Q31, N>& k) {
+/// (Any scalar: for double coefficients, derived in physical units, h is the rule's u_full_scale
+/// per y_full_scale, which codegen's scaler needs.)
+template <class Tp, int N>
+double rst_headroom(const RstCoeffs<Tp, N>& k) {
+  using tr = scalar_traits<Tp>;
   double h = 0.0, tail_t = 0.0, tail_s = 0.0;
   for (int j = N; j >= 0; --j) {
-    const double t = k.t[j].to_double(), s = k.ms[j].to_double();
+    const double t = tr::gain_to_double(k.t[j]), s = tr::gain_to_double(k.ms[j]);
     h = std::fmax(h, std::fmax(std::fabs(t), std::fabs(s)));
     if (k.form == RstForm::coefficient && j >= 1) {
       tail_t += t; tail_s += s;
@@ -210,6 +213,14 @@ double rst_headroom(const RstCoeffs<Q31, N>& k) {
     }
   }
   return h;
+}
+
+/// The realization derive() puts in force for the scalar Tp: p.form, or for automatic the
+/// delta form when kappa times Tp's rounding unit exceeds kRstFormTolerance.
+template <class Tp, int N>
+RstForm rst_form(const RstParams<N>& p) {
+  if (p.form != RstForm::automatic) return p.form;
+  return rst_conditioning<N>(p).kappa * rounding_unit<Tp>() > kRstFormTolerance ? RstForm::delta : RstForm::coefficient;
 }
 
 template <class Tp, int N>
@@ -235,10 +246,7 @@ Status derive(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
   const double r0 = p.R[0], ks = tr::is_fixed ? p.y_full_scale / p.u_full_scale : 1.0;
   const double us = tr::is_fixed ? p.u_full_scale : 1.0;
   bool ok = true, all = true;
-  RstForm form = p.form;
-  if (form == RstForm::automatic)
-    form = rst_conditioning<N>(p).kappa * rounding_unit<Tp>() > kRstFormTolerance ? RstForm::delta
-                                                                                 : RstForm::coefficient;
+  const RstForm form = rst_form<Tp, N>(p);
   k.form = form;
   if (form == RstForm::delta) {
     if (!derive_delta<Tp, N>(p, k)) return invalid("R", "a coefficient is out of the scalar type's range (rescale)");
@@ -255,7 +263,7 @@ Status derive(const RstParams<N>& p, RstCoeffs<Tp, N>& k) {
   if (const Status s = scalar_limits(p.u_min, p.u_max, us, k.u_min, k.u_max); !s.ok()) return s;
   if constexpr (tr::is_fixed) {
     // issue 15 sec. 3: status ok before, and the saturated terms gave v the wrong value
-    if (rst_headroom<N>(k) > 1.0)
+    if (rst_headroom<Tp, N>(k) > 1.0)
       return invalid("u_full_scale", "breaks the headroom rule: a product of r or y with a coefficient of T or S "
                                      "(or, in the coefficient form, a partial sum's part from r and y at rest) exceeds it "
                                      "for r, y within y_full_scale (docs/runtime.md)");
@@ -396,6 +404,10 @@ class Rst {
   bool fault() const { return fault_ || !traits::is_finite(p_[0]); }
   Status status() const { return status_; }
   const RstCoeffs<Tp, N>& coeffs() const { return c_; }
+  /// The state p_j (coefficient form: the partial sum; delta form: x_j), j = 1..N, and the
+  /// last compute()'s unsaturated v (codegen's Q31 scaler reads what the code holds).
+  Tp state(int j) const { return p_[j - 1]; }
+  Tp unsaturated_output() const { return v_; }
   /// The last output (held on fault): the limited last v; 0 with invalid parameters.
   Tp last_output() const { return status_.ok() ? clamp(v_, c_.u_min, c_.u_max) : Tp{}; }
 

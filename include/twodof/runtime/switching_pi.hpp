@@ -257,6 +257,10 @@ class SwitchingPi {
   T last_output() const { return u_; }
   const SwitchingPiCoeffs<T>& coeffs() const { return c_; }
   T integral_state() const { return x1_; }
+  /// G2's integral (of gamma y) and the last compute()'s unsaturated output (codegen's Q31
+  /// scaler reads what the code holds).
+  T g2_integral_state() const { return x2_; }
+  T unsaturated_output() const { return v_; }
 
  private:
   // eq 14: the band of e, and the signal G2 acts on (gamma y)
