@@ -117,6 +117,8 @@ int run(int argc, char** argv) {
           "    (or form = \"rst\" with R, S, T; form = \"switching-pi\" with delta, mu, delta1, ...)\n"
           "  twodof codegen examples/004_pmsm_speed.toml --lang c --type float --out gen/\n"
           "    the designed controller of a SPEC (here the switching 2DOF PI of paper 004)\n"
+          "Q31: the full scales [codegen] (or [controller], on a [plant]) does not give are computed\n"
+          "from the loop of [simulation] run in double; the header states them and what set them.\n"
           "An unchanged file is left untouched (its time stamp too), so a build does not redo it.\n") +
       kOutFolderRule);
   codegen_cmd->callback([&] { status = codegen_command(codegen); });

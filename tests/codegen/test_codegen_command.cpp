@@ -392,6 +392,7 @@ void expect_compiles_strict(const fs::path& c_file) {
 TEST(CodegenCommand, Q31FullScalesOfEveryDesignedController) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
+  EXPECT_NE(run_command(cli() + " codegen --help").out.find("Q31: the full scales [codegen]"), std::string::npos);
   const std::pair<const char*, const char*> cases[] = {
       {"001_rst_worked_example.toml", "runtime::Rst"}, {"001_rst_deadbeat_observer.toml", "runtime::Rst"},
       {"001_bilinear.toml", "runtime::Rst"}, {"001_smith.toml", "runtime::Smith"},

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "common/run_command.hpp"
 #include "design_runner.hpp"
 #include "simulate_command.hpp"
 #include "spec_fields.hpp"
@@ -211,7 +212,25 @@ DesignedLoop designed_loop(twodof::cli::DesignedSpec d) {
 DesignedLoop example_loop(const char* file) {
   return designed_loop(twodof::cli::run_design_file(std::string(TWODOF_SOURCE_DIR) + "/examples/" + file));
 }
-DesignedLoop own_loop(const char* spec) { return designed_loop(twodof::cli::run_design(toml::parse(spec))); }
+DesignedLoop own_loop(const std::string& spec) { return designed_loop(twodof::cli::run_design(toml::parse(spec))); }
+
+// 004's motor with four times its inertia, bands +-20 rpm, 1500 -> -800 rpm, limits +-6 A
+std::string own_pmsm() {
+  std::string t = twodof::testing::read_text_file(std::string(TWODOF_SOURCE_DIR) + "/examples/004_pmsm_speed.toml");
+  const auto set = [&t](const std::string& from, const std::string& to) {
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+  };
+  set("J = 6.0e-5", "J = 2.0e-4");
+  set("xi = 0.707\nrise_time = 0.01\ngamma1 = 10.0\ngamma2 = -10.0", "xi = 0.8\nrise_time = 0.02\ngamma1 = 20.0\ngamma2 = -20.0");
+  set("horizon = 0.3", "horizon = 0.4");
+  set("values = [2000.0, 1000.0]", "values = [1500.0, -800.0]");
+  set("times = [0.0, 0.1]", "times = [0.0, 0.2]");
+  set("amplitude = 0.2, at = 0.2", "amplitude = 0.1, at = 0.1");
+  set("u_min = -8.0\nu_max = 8.0", "u_min = -6.0\nu_max = 6.0");
+  return t;
+}
 
 // plants of this test's own: 2/((s+1)(s+2)) with RST; a 1500 -> -800 rpm PMSM with four times
 // 004's inertia; 1/((5s+1)(s+1)) e^-2s with the bilinear Smith; 1/((3s+1)(s+1)) e^-0.6s with
@@ -235,31 +254,6 @@ reference = { type = "step", amplitude = 5.0, at = 0.0 }
 disturbance = { type = "step", amplitude = 0.5, at = 10.0 }
 u_min = -20.0
 u_max = 20.0
-)";
-constexpr const char* kOwnPmsm = R"(
-[plant]
-model = "pmsm"
-Ls = 0.62e-3
-R = 0.89
-pole_pairs = 4
-psi_f = 0.0105
-J = 2.0e-4
-B = 2.0e-5
-Ts = 1.0e-4
-V_dc = 24.0
-[design]
-method = "pmsm-cascade"
-xi = 0.8
-rise_time = 0.02
-gamma1 = 20.0
-gamma2 = -20.0
-[simulation]
-horizon = 0.4
-Ts = 1.0e-4
-reference = { type = "schedule", times = [0.0, 0.2], values = [1500.0, -800.0] }
-disturbance = { type = "step", amplitude = 0.1, at = 0.1 }
-u_min = -6.0
-u_max = 6.0
 )";
 constexpr const char* kOwnSmith = R"(
 [plant]
@@ -423,7 +417,7 @@ TEST(Q31Scaling, RstInBothRealizations) {
 
 TEST(Q31Scaling, SwitchingPiOfThePmsmLoops) {
   for (const auto& [what, L] : {std::pair{std::string("004_pmsm_speed.toml switching PI"), example_loop("004_pmsm_speed.toml")},
-                                std::pair{std::string("own PMSM (J 2e-4, 1500/-800 rpm) switching PI"), own_loop(kOwnPmsm)}}) {
+                                std::pair{std::string("own PMSM (J 2e-4, 1500/-800 rpm) switching PI"), own_loop(own_pmsm())}}) {
     runtime::SwitchingPiParams p = runtime_params(std::get<SwitchingPi>(*L.d.design.controller), L.u_min, L.u_max,
                                                   runtime::Discretization::tustin);  // [simulation]'s default
     const Scaled c = switching_pi_scaled(p, L.ts);
