@@ -8,4 +8,5 @@
 #include "twodof/runtime/rst.hpp"
 #include "twodof/runtime/anti_windup.hpp"
 #include "twodof/runtime/smith.hpp"
+#include "twodof/runtime/smith_rst.hpp"
 #include "twodof/runtime/switching_pi.hpp"

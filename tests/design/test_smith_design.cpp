@@ -18,6 +18,7 @@
 #include "twodof/design/smith_design.hpp"
 #include "twodof/runtime/rst.hpp"
 #include "twodof/runtime/smith.hpp"
+#include "twodof/runtime/smith_rst.hpp"
 #include "paper001_cases.hpp"
 
 using namespace twodof;
@@ -200,14 +201,15 @@ runtime::SmithParams<16> smith_params(const SmithPredictor& p, double y_fs = 1.0
   return q;
 }
 
-// runtime::Rst's parameters for equivalent_rst() (degree nA + nR + d = 8 in the worked case).
-runtime::RstParams<8> equivalent_params(const SmithPredictor& p, double y_fs = 1.0, double u_fs = 1.0) {
+// runtime::Rst's parameters for equivalent_rst() (degree N = nA + nR + d, 8 in the worked case).
+template <int N = 8>
+runtime::RstParams<N> equivalent_params(const SmithPredictor& p, double y_fs = 1.0, double u_fs = 1.0) {
   const Rst K = p.equivalent_rst();
-  runtime::RstParams<8> q;
-  for (int i = 0; i <= 8; ++i) {
-    q.R[i] = K.R.coeff(8 - i);
-    q.S[i] = K.S.coeff(8 - i);
-    q.T[i] = K.T.coeff(8 - i);
+  runtime::RstParams<N> q;
+  for (int i = 0; i <= N; ++i) {
+    q.R[i] = K.R.coeff(N - i);
+    q.S[i] = K.S.coeff(N - i);
+    q.T[i] = K.T.coeff(N - i);
   }
   q.Ts = p.Ts; q.y_full_scale = y_fs; q.u_full_scale = u_fs;
   return q;
@@ -413,4 +415,160 @@ TEST(SmithDesign, ReferenceTapsByHand) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()).rfind("T:", 0), 0u) << e.what();
   }
+}
+
+// ---- runtime::SmithRst: the 2DOF predictor in its own structure (runtime/smith_rst.hpp) -------
+// The model D1 = B/A on the applied u, the ring of its output, y_c = y + ym_k - ym_{k-d} and
+// runtime::Rst on (r, y_c): no product by A, so none of the tap form's cond = 4.0e8.
+
+namespace {
+
+// A second plant, with another delay: 1.5 e^{-1.2 s}/((1 + 2 s)(1 + 0.5 s)) at Ts = 0.1 (d = 12),
+// inner RST by pole placement (xi 0.8, w0 1 rad/s, fast pole -2, observer -6, one integrator):
+// deg A = deg R = 2, the tap form's cond = 1.2e5.
+SmithDesign second_plant_design() {
+  RstSpec r;
+  r.Ts = 0.1; r.xi = 0.8; r.w0 = 1.0; r.fast_pole = -2.0; r.observer_pole = -6.0; r.integrators = 1;
+  return smith_design(TransferFunction(Polynomial{1.5}, Polynomial{2.0, 1.0} * Polynomial{0.5, 1.0}, 0.0, 1.2), r);
+}
+
+constexpr double kSecondPlantUFullScale = 64.0;
+
+template <class T, int NA, int NR>
+using SmithRstOf = runtime::SmithRst<T, NA, NR, 16>;
+
+template <int NA, int NR>
+runtime::SmithRstParams<NA, NR> structure_params(const SmithPredictor& p, double y_fs = 1.0, double u_fs = 1.0) {
+  runtime::SmithRstParams<NA, NR> q = smith_rst_params<NA, NR>(p);
+  q.y_full_scale = y_fs; q.u_full_scale = u_fs;
+  return q;
+}
+
+double peak(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+struct StructureDeviation {
+  double u_fs = 0.0;
+  double f = 0.0, q = 0.0;    ///< largest |u - u_double| / peak |u_double|: float, Q31
+  double fy = 0.0, qy = 0.0;  ///< largest |y - y_double|
+  double q_final = 0.0, d_final = 0.0;  ///< y at the end: Q31, double
+  /// The floors, relative to the peak |u|: the rounding of y_c (float epsilon, Q31's quantum of
+  /// y_full_scale) amplified by the law's sum |s_i|, plus Q31's quantum of u_full_scale.
+  double f_floor = 0.0, q_floor = 0.0;
+};
+
+// float and Q31 (full scales y_fs, u_fs; u_fs / 2 must break the headroom rule: the smallest
+// power of two) against double over the unit step and a load step of 0.1 at sample 250, each
+// closed around its own plant.
+template <int NA, int NR>
+StructureDeviation structure_deviation(const SmithPredictor& p, double y_fs, double u_fs) {
+  StructureDeviation r;
+  r.u_fs = u_fs;
+  SmithRstOf<double, NA, NR> D(structure_params<NA, NR>(p));
+  SmithRstOf<float, NA, NR> F(structure_params<NA, NR>(p));
+  SmithRstOf<runtime::Q31, NA, NR> Q(structure_params<NA, NR>(p, y_fs, u_fs));
+  EXPECT_TRUE(D.status().ok() && F.status().ok() && Q.status().ok()) << Q.status().field;
+  EXPECT_STREQ((SmithRstOf<runtime::Q31, NA, NR>(structure_params<NA, NR>(p, y_fs, u_fs / 2)).status().field),
+               "u_full_scale");
+  const LoopRun d = runtime_step<double>(p, D, 0.1), f = runtime_step<float>(p, F, 0.1);
+  const LoopRun q = runtime_step<runtime::Q31>(p, Q, 0.1, y_fs, u_fs);
+  EXPECT_FALSE(D.fault() || F.fault() || Q.fault());
+  r.f = max_diff(f.u, d.u) / peak(d.u);
+  r.q = max_diff(q.u, d.u) / peak(d.u);
+  r.fy = max_diff(f.y, d.y);
+  r.qy = max_diff(q.y, d.y);
+  r.q_final = q.y.back();
+  r.d_final = d.y.back();
+  double sum_s = 0.0;
+  for (double c : p.S.coeffs()) sum_s += std::abs(c);
+  r.f_floor = sum_s * std::numeric_limits<float>::epsilon() / peak(d.u);
+  r.q_floor = (sum_s * y_fs + u_fs) * std::ldexp(1.0, -31) / peak(d.u);
+  return r;
+}
+
+}  // namespace
+
+// examples/001_smith_rst.toml's predictor in double: the designed loop z^-d B T/(A R + B S) and
+// the structure written out (structural_step) to 1e-11; the tap form and the equivalent RST (the
+// two double realizations before) differ from it by their own floor eps cond = 8.8e-8 (they
+// multiply the law by A), not more; with a load step the three u agree to that floor too.
+TEST(SmithDesign, TwoDofStructureRunsTheDesign) {
+  const TwoDofCase c = two_dof_case();
+  const SmithPredictor& p = c.s.predictor;
+  SmithRstOf<double, 3, 3> C(structure_params<3, 3>(p));
+  runtime::Smith<double, 16, 32> tap(smith_params(p));
+  runtime::Rst<double, 8> K(equivalent_params(p));
+  ASSERT_TRUE(C.status().ok()) << C.status().field;
+  const LoopRun s = runtime_step<double>(p, C, 0.0);
+  const std::vector<double> want = step(c.want, 100.0).y, rec = structural_step(p);
+  const double floor = std::numeric_limits<double>::epsilon() * g_condition(c.s.taps);
+  std::printf("2DOF Smith (001_smith_rst) runtime::SmithRst y against the design %.2g, the structure %.2g; "
+              "u against the tap form %.2g, the equivalent RST %.2g (peak u %.3g, floor %.2g)\n",
+              max_diff(s.y, want), max_diff(s.y, rec), max_diff(s.u, runtime_step<double>(p, tap, 0.0).u),
+              max_diff(s.u, runtime_step<double>(p, K, 0.0).u), peak(s.u), floor);
+  EXPECT_LT(max_diff(s.y, want), 1e-11);
+  EXPECT_LT(max_diff(s.y, rec), 1e-11);
+  EXPECT_NEAR(s.u[0], p.T.leading(), 1e-15);  // u(0) = t0 = 0.8785
+  SmithRstOf<double, 3, 3> CL(structure_params<3, 3>(p));
+  runtime::Smith<double, 16, 32> tapL(smith_params(p));
+  runtime::Rst<double, 8> KL(equivalent_params(p));
+  const LoopRun sl = runtime_step<double>(p, CL, 0.1), tl = runtime_step<double>(p, tapL, 0.1),
+                kl = runtime_step<double>(p, KL, 0.1);
+  EXPECT_LT(max_diff(sl.u, tl.u), floor * peak(sl.u));
+  EXPECT_LT(max_diff(sl.u, kl.u), floor * peak(sl.u));
+  EXPECT_NEAR(sl.y.back(), 1.0, 1e-3);  // the load being rejected (slowly: the design's observer)
+}
+
+// The same in float and Q31 (docs/runtime.md's table), step and load step.  Float: the tap form
+// deviates by more than the signal (eps cond = 48), the structure by 2.0e-4 of the peak |u| in u
+// and 3.4e-7 in y: at its floor, y_c's rounding times the law's sum |s_i| = 2196 (3.0e-4 of the
+// peak; the law's own high-frequency gain, which any float realization pays).  Q31 at
+// y_full_scale 4 (the model's products a_2 ym = 2.51 x 1.04 need more than 2) and u_full_scale
+// 2048 (the smallest power of two the law's headroom rule allows): 4.6e-6 in u, 2.1e-6 in y, at
+// its floor too, where the tap form needed 16384 and deviated by 5.9e-2 in y and the equivalent
+// RST by 1.5e-2 (TwoDofRuntimeFloatAndQ31DeviationFromDouble above).
+TEST(SmithDesign, TwoDofStructureFloatAndQ31DeviationFromDouble) {
+  const TwoDofCase c = two_dof_case();
+  const StructureDeviation r = structure_deviation<3, 3>(c.s.predictor, 4.0, 2048.0);
+  std::printf("2DOF Smith (001_smith_rst) runtime::SmithRst max |u - u_double| / peak |u|: float %.2g (floor %.2g), "
+              "Q31 %.2g (floor %.2g; y_full_scale 4, u_full_scale %g); max |y - y_double|: float %.2g, Q31 %.2g\n",
+              r.f, r.f_floor, r.q, r.q_floor, r.u_fs, r.fy, r.qy);
+  EXPECT_LT(r.f, 3.0 * r.f_floor);
+  EXPECT_LT(r.q, 3.0 * r.q_floor);
+  EXPECT_LT(r.fy, 1e-6);  // measured 3.4e-7
+  EXPECT_LT(r.qy, 1e-5);  // measured 2.1e-6
+  EXPECT_NEAR(r.q_final, r.d_final, 1e-5);
+  EXPECT_NEAR(r.d_final, 1.0, 1e-3);  // the load's rejection is slow (the design's observer)
+}
+
+// The second plant (d = 12): double as the design and as the tap form (to its floor eps cond =
+// 2.7e-11: 1.1e-12), float and Q31 (y_full_scale 2, u_full_scale 64) against double at their floors.
+TEST(SmithDesign, TwoDofStructureOnASecondPlant) {
+  const SmithDesign s = second_plant_design();
+  const SmithPredictor& p = s.predictor;
+  ASSERT_EQ(p.d, 12);
+  ASSERT_TRUE(p.two_dof());
+  SmithRstOf<double, 2, 2> C(structure_params<2, 2>(p));
+  runtime::Smith<double, 16, 32> tap(smith_params(p));
+  runtime::Rst<double, 16> K(equivalent_params<16>(p));
+  ASSERT_TRUE(C.status().ok() && tap.status().ok() && K.status().ok());
+  const Polynomial zd = Polynomial::monomial(p.d);
+  const TransferFunction want(p.B * p.T, zd * (p.A * p.R + p.B * p.S), p.Ts);
+  const LoopRun a = runtime_step<double>(p, C, 0.0), t = runtime_step<double>(p, tap, 0.0), k = runtime_step<double>(p, K, 0.0);
+  const double floor = std::numeric_limits<double>::epsilon() * g_condition(s.taps);
+  const StructureDeviation r = structure_deviation<2, 2>(p, 2.0, kSecondPlantUFullScale);
+  std::printf("2DOF Smith (second plant, d = 12) runtime::SmithRst y against the design %.2g; u against the tap "
+              "form %.2g, the equivalent RST %.2g (peak %.3g, floor %.2g); max |u - u_double| / peak |u|: float %.2g, "
+              "Q31 %.2g (u_full_scale %g)\n",
+              max_diff(a.y, step(want, 50.0).y), max_diff(a.u, t.u), max_diff(a.u, k.u), peak(a.u), floor, r.f, r.q, r.u_fs);
+  std::printf("  floors: float %.2g, Q31 %.2g; max |y - y_double|: float %.2g, Q31 %.2g\n", r.f_floor, r.q_floor, r.fy, r.qy);
+  EXPECT_LT(max_diff(a.y, step(want, 50.0).y), 1e-11);
+  EXPECT_LT(max_diff(a.u, t.u), floor * peak(a.u));
+  EXPECT_LT(max_diff(a.u, k.u), floor * peak(a.u));
+  EXPECT_LT(r.f, 3.0 * r.f_floor);   // measured 3.8e-6, floor 5.5e-6
+  EXPECT_LT(r.q, 10.0 * r.q_floor);  // measured 2.2e-7, floor 7.5e-8
+  EXPECT_NEAR(r.q_final, r.d_final, 1e-5);
 }

@@ -25,6 +25,11 @@ template <class T> int run() {
   Smith<T, 6, 16> m(mp); m.update(m.compute(T{}, T{}));
   m.reset(T{}, T{}, T{}); (void)m.retune(mp); (void)m.stage(mp); (void)m.apply_staged();
   m.update(m.compute(T{}, T{}));
-  return a.fault() + h.fault() + ra.fault() + rh.fault() + s.fault() + sh.fault() + m.fault();
+  SmithRstParams<1, 1> cp; cp.A[0] = 1; cp.A[1] = -0.5; cp.B[1] = 0.5; cp.d = 2; cp.R[0] = 1; cp.R[1] = -1;
+  cp.S[0] = 2; cp.S[1] = -1; cp.T[0] = 1.5; cp.T[1] = -0.5; cp.Ts = 0.1; cp.u_full_scale = 2;  // Q31 headroom: s0 = 2
+  SmithRst<T, 1, 1, 4> c(cp); c.update(c.compute(T{}, T{}));
+  SmithRst<T, 1, 1, 4> ch(c.coeffs()); ch.reset(T{}, T{}, T{}); (void)ch.retune(cp);
+  (void)ch.stage(cp); (void)ch.apply_staged(); ch.update(ch.compute(T{}, T{}));
+  return a.fault() + h.fault() + ra.fault() + rh.fault() + s.fault() + sh.fault() + m.fault() + c.fault() + ch.fault();
 }
 int main() { return run<double>() + run<float>() + run<Q31>(); }

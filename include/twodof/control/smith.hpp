@@ -41,6 +41,7 @@
 #include "twodof/lti/polynomial.hpp"
 #include "twodof/lti/transfer_function.hpp"
 #include "twodof/runtime/smith.hpp"
+#include "twodof/runtime/smith_rst.hpp"
 
 namespace twodof {
 
@@ -124,6 +125,35 @@ runtime::SmithParams<MaxTaps> runtime_params(const SmithPredictor& p) {
   fill(t.H, t.H_lag, q.H, q.nH, "H");
   fill(t.G, t.G_lag, q.G, q.nG, "G");
   fill(t.GT, t.GT_lag, q.GT, q.nGT, "GT");  // 2DOF: v = ... + GT r - G y
+  q.Ts = p.Ts;
+  return q;
+}
+
+/// runtime::SmithRst's parameters of p (the predictor's own structure, runtime/smith_rst.hpp):
+/// the model A, B (B padded to deg A + 1, so B[0] = 0), d, the law R, S and T (T = S for the
+/// 1DOF predictor) and Ts; limits, full scales, the observer Ao and the realizations stay at the
+/// runtime's defaults for the caller to set.  Throws std::invalid_argument ("smith.A: degree 3,
+/// the runtime's NA is 2") unless deg A = NA and deg R = NR (the runtime's compile-time sizes).
+template <int NA, int NR>
+runtime::SmithRstParams<NA, NR> smith_rst_params(const SmithPredictor& p) {
+  const auto degree = [](const Polynomial& P, int n, const char* what, const char* size) {
+    if (P.degree() != n)
+      throw std::invalid_argument(std::string("smith.") + what + ": degree " + std::to_string(P.degree()) +
+                                  ", the runtime's " + size + " is " + std::to_string(n));
+  };
+  degree(p.A, NA, "A", "NA");
+  degree(p.R, NR, "R", "NR");
+  runtime::SmithRstParams<NA, NR> q;
+  const auto pad = [](const Polynomial& P, int n, double* out) {
+    const int off = n - P.degree();
+    for (int i = 0; i <= P.degree(); ++i) out[off + i] = P.coeffs()[static_cast<std::size_t>(i)];
+  };
+  pad(p.A, NA, q.A);
+  pad(p.B, NA, q.B);  // deg B < deg A: B[0] = 0
+  pad(p.R, NR, q.R);
+  pad(p.S, NR, q.S);
+  pad(p.reference_filter(), NR, q.T);
+  q.d = p.d;
   q.Ts = p.Ts;
   return q;
 }

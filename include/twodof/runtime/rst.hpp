@@ -348,6 +348,30 @@ class Rst {
     if (!status_.ok()) poison();
   }
 
+  /// Initialised reset: the states of a loop at rest at reference r0 and measurement y0 with
+  /// output v = u0 and applied value u0 clamped into the limits, as if these had been constant
+  /// for the last N samples (coefficient form: update()'s recurrence at constant inputs, so the
+  /// partial sums are exactly those N such updates leave; delta form: every increment D x_{j+1}
+  /// + q_j zero, x_{j+1} = -q_j/D, and x_1 = u0 - t0 r0 - s0 y0).  The first compute(r0, y0)
+  /// then returns u0 (to the rounding of the sums), and the states stay there when (r0, y0, u0)
+  /// is a rest of the law (R(1) u0 = T(1) r0 - S(1) y0; with an integrator r0 = y0 T(1)/S(1)),
+  /// so a loop started there is bumpless.  A controller with invalid parameters stays faulted.
+  void reset(Tp u0, Tp r0, Tp y0) {
+    reset();
+    if (!status_.ok()) return;
+    const Tp ua = clamp(u0, c_.u_min, c_.u_max);
+    r_ = r0; y_ = y0; v_ = u0;
+    if (c_.form == RstForm::delta) {
+      const Tp ew = ua - u0;
+      for (int j = 1; j < N; ++j)
+        p_[j] = -(c_.idl * (((c_.t[j] * r0 + c_.ms[j] * y0) + c_.mao[j] * u0) + c_.g[j] * ew));
+    } else {
+      for (int j = N; j >= 1; --j)  // update()'s sum, p_{N+1} = 0
+        p_[j - 1] = (((j < N ? p_[j] + c_.t[j] * r0 : c_.t[j] * r0) + c_.ms[j] * y0) + c_.mao[j] * u0) + c_.g[j] * ua;
+    }
+    if (c_.form == RstForm::delta && N > 0) p_[0] = u0 - (c_.t[0] * r0 + c_.ms[0] * y0);
+  }
+
   /// Shadow coefficient set (TI DCL style): stage() validates and stores (from a background
   /// task), apply_staged() at a sample boundary (after update(), before the next compute())
   /// swaps it in bumplessly.
