@@ -118,13 +118,6 @@ auto as_spec_error(const std::string& where, F&& f) -> decltype(f()) {
   }
 }
 
-// A full scale as the message gives it (4096, 1.024e+06).
-std::string fs_number(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
-}
-
 /// Code for a loop that will not be stable is refused (control/verdict.hpp: the loop as the
 /// code will run it), unless asked for; returns the verdict's warnings.
 std::vector<std::string> refuse_unstable(const Verdict& v, const std::string& where, bool allow_unstable) {
@@ -337,40 +330,25 @@ Generated from_design(const toml::table& spec, codegen::CType type, bool allow_u
     p.u_min = s.u_min; p.u_max = s.u_max; p.y_full_scale = ys; p.u_full_scale = us;
     if (type == codegen::CType::q31) scale_q31(p, d, ct, origin, g.warnings);
     g.files = as_spec_error("design", [&] { return codegen::generate_c(p, type, g.name, origin); });
-  } else {
-    // an Rst, or a 2DOF Smith predictor as its equivalent RST
-    const auto* rst = std::get_if<Rst>(&C);
-    // the predictor's equivalent RST carries the tap form's anti-windup observer Ao = z^d P
-    codegen::RstRuntimeParams r =
-        rst ? codegen::rst_runtime_params(*rst) : codegen::rst_runtime_params(std::get<SmithPredictor>(C));
-    r.u_min = s.u_min; r.u_max = s.u_max; r.y_full_scale = ys; r.u_full_scale = us;
-    // the loop's peaks of the RST the code runs (a 2DOF predictor's equivalent RST is the tap
-    // form's saturated law, so it runs the simulated loop exactly)
-    if (type == codegen::CType::q31) scale_q31(r, d, ct, origin, g.warnings);
-    // The equivalent RST carries the factor A of the plant model, ill-conditioned near z = 1
-    // in powers of z (cond ~4e8 for examples/001_smith_rst.toml); runtime::Rst's delta form
-    // keeps it.  Float and Q31 are emitted when the code, run on the predictor's own model
-    // loop, stays within 1e-4 of double (measured, codegen::rst_deviation_on_model).
-    std::string measured;
-    if (!rst && type != codegen::CType::f64) {
-      const auto& P = std::get<SmithPredictor>(C);
-      const codegen::ModelLoopDeviation dev = as_spec_error("design", [&] { return codegen::rst_deviation_on_model(r, P, type); });
-      std::ostringstream m;
-      m << std::setprecision(2) << "on the predictor's model loop (unit step, " << dev.samples
-        << " samples) y deviates from double by " << dev.y << " of the step";
-      if (!(dev.y <= codegen::kModelLoopDeviationLimit))
-        throw SpecError("--type", "the 2DOF Smith predictor in " + std::string(codegen::to_string(type)) + " " +
-                                      m.str() + ", more than 1e-4" +
-                                      (type == codegen::CType::q31 ? " at y_full_scale " + fs_number(r.y_full_scale) +
-                                                                         ", u_full_scale " + fs_number(r.u_full_scale)
-                                                                   : std::string()) +
-                                      "; use --type double" +
-                                      (type == codegen::CType::q31 ? " or other [codegen] full scales" : ""));
-      measured = m.str();
-      origin.notes += (origin.notes.empty() ? "" : "; ") + measured;
+  } else if (const auto* sm2 = std::get_if<SmithPredictor>(&C)) {
+    // The 2DOF predictor in its own structure (runtime::SmithRst): the model D1 = B/A on the
+    // applied u, a ring of its output, the law R u = T r - S y_c, in every type.  Its tap form
+    // and its equivalent RST multiply the law by A (cond 4.0e8 for examples/001_smith_rst.toml:
+    // float lost the signal, Q31 deviated by 5.9e-2 and 1.5e-2; docs/runtime.md).
+    codegen::SmithRstRuntimeParams p = codegen::smith_rst_runtime_params(*sm2);
+    p.u_min = s.u_min; p.u_max = s.u_max; p.y_full_scale = ys; p.u_full_scale = us;
+    if (type == codegen::CType::q31) {
+      // the model in the coefficient form: the delta form's terms carry 1/D^(j-1), which the
+      // model's one full scale (y_full_scale) cannot hold
+      p.model_form = runtime::RstForm::coefficient;
+      scale_q31(p, d, ct, origin, g.warnings);
     }
+    g.files = as_spec_error("design", [&] { return codegen::generate_c(p, type, g.name, origin); });
+  } else {
+    codegen::RstRuntimeParams r = codegen::rst_runtime_params(std::get<Rst>(C));
+    r.u_min = s.u_min; r.u_max = s.u_max; r.y_full_scale = ys; r.u_full_scale = us;
+    if (type == codegen::CType::q31) scale_q31(r, d, ct, origin, g.warnings);
     g.files = as_spec_error("design", [&] { return codegen::generate_c(r, type, g.name, origin); });
-    if (!measured.empty()) g.files.realization += "; " + measured;
   }
   return g;
 }

@@ -269,15 +269,20 @@ COrigin noted(const COrigin& origin, const std::string& what, double u_min, doub
 
 // The scalar's emitter and the names of the generated API for the prefix `name`.
 struct Api {
-  Api(CType type, const std::string& prefix) : E(type, prefix), name(prefix), Ty(E.type()) {}
+  Api(CType type, const std::string& prefix) : E(type, prefix), name(prefix), Ty(E.type()), gain_owner(prefix) {}
+  /// A block of owner's controller (NAME_block_*: the Smith structure's law and model), with
+  /// owner's helpers and gain type.
+  Api(const Api& owner, const std::string& block)
+      : E(owner.E), name(owner.name + "_" + block), Ty(owner.Ty), gain_owner(owner.name) {}
   Emitter E;
   std::string name;
   const char* Ty;
+  std::string gain_owner;  ///< NAME of the NAME_gain type
   /// The name of the constant n (NAME_n).
   std::string K(const std::string& n) const { return name + "_" + n; }
   std::string state() const { return name + "_state"; }
   /// The gain type: the scalar, or NAME_gain (Q31).
-  std::string gain_type() const { return E.fixed() ? name + "_gain" : std::string(Ty); }
+  std::string gain_type() const { return E.fixed() ? gain_owner + "_gain" : std::string(Ty); }
   std::string init() const { return "void " + name + "_init(" + state() + "* s) {\n"; }
   std::string compute() const {
     return std::string(Ty) + " " + name + "_compute(" + state() + "* s, " + Ty + " r, " + Ty + " y) {\n";
@@ -293,12 +298,19 @@ struct Api {
   /// body's static functions (written with their short names) get the NAME_ prefix, so that
   /// several generated controllers in one program have distinct internal names (MISRA 5.9).
   std::string source(const std::string& comment, const std::string& body) const {
+    return source_named(comment, named(body));
+  }
+  /// body with its static functions named NAME_f (clamp_value: the emitter's clamp helper).
+  std::string named(const std::string& body) const {
     static const std::regex helper(
         R"(\b(apply_mode|rate_bounds|bounds|poison|clear|advance|update_general|check|clamp_value)\()");
-    std::string named = std::regex_replace(body, helper, name + "_$1(");
-    named = std::regex_replace(named, std::regex(name + "_clamp_value\\("), E.fn("clamp") + "(");
+    const std::string n = std::regex_replace(body, helper, name + "_$1(");
+    return std::regex_replace(n, std::regex(name + "_clamp_value\\("), E.fn("clamp") + "(");
+  }
+  /// The .c file of an already named body.
+  std::string source_named(const std::string& comment, const std::string& named_body) const {
     return comment + "#include \"" + name + ".h\"\n\n#include <float.h>\n#include <math.h>\n\n" +
-           helper_text(E, named) + named;
+           helper_text(E, named_body) + named_body;
   }
 };
 
@@ -570,8 +582,20 @@ std::string rst_realization_text(const RstRealization& r) {
   return o.str();
 }
 
+// The pieces of one runtime::Rst's C: rst_files_n() puts them in NAME.h and NAME.c; the 2DOF
+// Smith predictor's structure (smith_rst_files) holds two of them, the law and the model.
+struct RstParts {
+  std::string what, api_lines, states;  // for the comment block
+  std::string types, fields, decls;     // the header's coefficient type, state members, declarations
+  std::string coeffs_init;              // the initializer of NAME_COEFFS
+  std::string body;                     // the definitions (before Api::named())
+  std::string realization;
+  bool delta = false;                   // the delta form (its check() also reads the state)
+};
+
+// reset_to: also NAME_reset_to(s, u0, r0, y0), runtime::Rst::reset(u0, r0, y0).
 template <class T, int N>
-CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& origin) {
+RstParts rst_parts_n(const RstRuntimeParams& spec, const Api& api, bool reset_to) {
   const runtime::RstParams<N> p = rst_params_n<N>(spec);
   const auto k = derived<runtime::RstCoeffs<T, N>>(p);
   Emitter E = api.E;
@@ -601,11 +625,6 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
       (fl ? std::string()
           : "\n * Q31: every gain's shift is a constant of this code (" + Nm + "_COEFFS's); " + Nm + "_retune refuses a\n"
             " * set in which a non-zero gain has another shift (regenerate for gains of other binades).");
-  const std::string comment = comment_block(Nm, noted(origin, what, spec.u_min, spec.u_max), "RST, R u = T r - S y (runtime::Rst)",
-                                            E.ctype(), spec.Ts, spec.y_full_scale, spec.u_full_scale, api_lines,
-                                            "r, y in units of y_full_scale; p[] (the partial sums or delta\n"
-                                            " * states), v and u_min, u_max in units of u_full_scale; the gains t, ms from y units to\n"
-                                            " * u units, mao, g (and dl, idl) dimensionless.");
   const std::string types =
       std::string(delta ? "/* runtime::RstCoeffs, delta form: v = t[0] r + ms[0] y + p[0]; update, e_w = u_a - v:\n"
                "   p[j-1] += dl p[j] + t[j] r + ms[j] y + mao[j] v + g[j] e_w (j = 1..N, p[N] = 0) */\n"
@@ -620,7 +639,9 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
                                     : "]; /* partial sums; p[N] stays 0 */\n  ") + Ty + " r;\n  " + Ty + " y;\n  " + Ty +
                              " v;\n  int fault;\n";
   const std::string decls = "extern const " + Nm + "_coeffs " + Nm + "_COEFFS;\n\n" + basic_decls(api) +
-                            "void " + Nm + "_reset(" + S + "* s);\n"
+                            "void " + Nm + "_reset(" + S + "* s);\n" +
+                            (reset_to ? "void " + Nm + "_reset_to(" + S + "* s, " + Ty + " u0, " + Ty + " r0, " + Ty + " y0);\n"
+                                      : std::string()) +
                             "int " + Nm + "_retune(" + S + "* s, const " + Nm + "_coeffs* k, " + Ty + " u_applied);\n"
                             "int " + Nm + "_set_limits(" + S + "* s, " + Ty + " u_min, " + Ty + " u_max);\n";
   std::ostringstream c;
@@ -637,12 +658,40 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
     for (int j = 0; j <= N; ++j) s += (j ? ", " : "") + E.gain(a[j]);  // index 0 of mao and g: 0
     return s + "}";
   };
-  c << "const " << Nm << "_coeffs " << Nm << "_COEFFS = {\n  " << list(k.t) << ",\n  " << list(k.ms)
-    << ",\n  " << list(k.mao) << ",\n  " << list(k.g) << ",\n  " << E.value(k.u_min) << ", "
-    << E.value(k.u_max) << (delta ? ",\n  " + E.gain(k.dl) + ", " + E.gain(k.idl) : std::string()) << "\n};\n\n";
+  const std::string coeffs_init = "{\n  " + list(k.t) + ",\n  " + list(k.ms) + ",\n  " + list(k.mao) + ",\n  " +
+                                  list(k.g) + ",\n  " + E.value(k.u_min) + ", " + E.value(k.u_max) +
+                                  (delta ? ",\n  " + E.gain(k.dl) + ", " + E.gain(k.idl) : std::string()) + "\n}";
+  c << "const " << Nm << "_coeffs " << Nm << "_COEFFS = " << coeffs_init << ";\n\n";
   c << "void " << Nm << "_reset(" << S << "* s) {\n  int i;\n  for (i = 0; i <= " << N << "; ++i) {\n    s->p[i] = "
     << E.zero() << ";\n  }\n  s->r = " << E.zero() << ";\n  s->y = " << E.zero() << ";\n  s->v = " << E.zero()
     << ";\n  s->fault = 0;\n}\n\n";
+  if (reset_to) {
+    // runtime::Rst::reset(u0, r0, y0): the states at rest (delta: every increment zero; the
+    // coefficient form: update()'s sums at constant inputs)
+    const auto K = [](const char* a, int j) { return std::string("s->k.") + a + "[" + std::to_string(j) + "]"; };
+    c << "void " << Nm << "_reset_to(" << S << "* s, " << Ty << " u0, " << Ty << " r0, " << Ty << " y0) {\n  const " << Ty
+      << " ua = clamp_value(u0, s->k.u_min, s->k.u_max);\n  " << Nm << "_reset(s);\n  s->r = r0;\n  s->y = y0;\n  s->v = u0;\n";
+    if (delta) {
+      c << "  const " << Ty << " ew = " << E.sub("ua", "u0") << ";\n";
+      for (int j = 1; j < N; ++j)
+        c << "  s->p[" << j << "] = "
+          << E.neg(E.mul("s->k.idl", E.add(E.add(E.add(E.mul(K("t", j), "r0"), E.mul(K("ms", j), "y0")), E.mul(K("mao", j), "u0")),
+                                            E.mul(K("g", j), "ew"))))
+          << ";\n";
+      if (N > 0) c << "  s->p[0] = " << E.sub("u0", E.add(E.mul(K("t", 0), "r0"), E.mul(K("ms", 0), "y0"))) << ";\n";
+      if (N <= 1) c << "  (void)ew;\n";
+    } else {
+      for (int j = N; j >= 1; --j)
+        c << "  s->p[" << j - 1 << "] = "
+          << E.add(E.add(E.add(j < N ? E.add("s->p[" + std::to_string(j) + "]", E.mul(K("t", j), "r0")) : E.mul(K("t", j), "r0"),
+                               E.mul(K("ms", j), "y0")),
+                         E.mul(K("mao", j), "u0")),
+                   E.mul(K("g", j), "ua"))
+          << ";\n";
+      if (N == 0) c << "  (void)ua;\n";
+    }
+    c << "}\n\n";
+  }
   c << api.init() << "  s->k = " << Nm << "_COEFFS;\n  " << Nm << "_reset(s);\n}\n\n";
   c << api.compute() << "  " << Ty << " v;\n  " << Ty << " u;\n";
   if (fl) {
@@ -735,7 +784,20 @@ CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& 
   c << "int " << Nm << "_set_limits(" << S << "* s, " << Ty << " u_min, " << Ty << " u_max) {\n  int done = -1;\n"
     << "  if (u_min < u_max) {\n    s->k.u_min = u_min;\n    s->k.u_max = u_max;\n    done = 0;\n  }\n  return done;\n}\n\n";
   c << api.fault(fl ? "s->p[0]" : "");
-  return {header_text(api, comment, types, fields, decls), api.source(comment, c.str()), realization};
+  return {what, api_lines,
+          "r, y in units of y_full_scale; p[] (the partial sums or delta\n"
+          " * states), v and u_min, u_max in units of u_full_scale; the gains t, ms from y units to\n"
+          " * u units, mao, g (and dl, idl) dimensionless.",
+          types, fields, decls, coeffs_init, c.str(), realization, delta};
+}
+
+template <class T, int N>
+CFiles rst_files_n(const RstRuntimeParams& spec, const Api& api, const COrigin& origin) {
+  const RstParts r = rst_parts_n<T, N>(spec, api, false);
+  const std::string comment = comment_block(api.name, noted(origin, r.what, spec.u_min, spec.u_max),
+                                            "RST, R u = T r - S y (runtime::Rst)", api.E.ctype(), spec.Ts, spec.y_full_scale,
+                                            spec.u_full_scale, r.api_lines, r.states);
+  return {header_text(api, comment, r.types, r.fields, r.decls), api.source(comment, r.body), r.realization};
 }
 
 // ---- switching PI --------------------------------------------------------------------------
@@ -1019,6 +1081,135 @@ CFiles smith_files(const SmithRuntimeParams& sp, const Api& api, const COrigin& 
   return {header_text(api, comment, types, fields, decls), api.source(comment, c.str()), {}};
 }
 
+// ---- the 2DOF Smith predictor in its own structure ------------------------------------------
+// runtime::SmithRst (runtime/smith_rst.hpp): two runtime::Rst blocks emitted as by rst_parts_n
+// -- NAME_law (R u = T r - S y_c) and NAME_model (R = A, T = z B, S = 0: ym_{k+1} from u_k) --
+// a ring of the model's output (capacity a power of two above d, index (head - d) & mask; the
+// outputs do not depend on the capacity) and y_c = y + (ym_k - ym_{k-d}).  The blocks keep their
+// own coefficients in force (s->law.k, s->model.k); s->k holds the set of NAME_COEFFS or the last
+// NAME_retune (its dc, d and the model to compare with).
+
+template <class T>
+CFiles smith_rst_files(const SmithRstRuntimeParams& sp, const Api& api, const COrigin& origin) {
+  using tr = runtime::scalar_traits<T>;
+  const int nA = static_cast<int>(sp.A.size()) - 1;
+  if (nA < 1) throw std::invalid_argument("A: the model needs degree 1 or more");
+  if (sp.B.size() != sp.A.size())
+    throw std::invalid_argument("B: give as many coefficients as A (B[0] = 0: the model is strictly proper)");
+  if (sp.d > kSmithMaxLag) throw std::invalid_argument("d: exceeds codegen's limit of " + std::to_string(kSmithMaxLag));
+  int cap = 2;
+  while (cap <= sp.d) cap *= 2;
+  require(runtime::smith_rst_detail::check_structure(sp.A.data(), sp.B.data(), nA, sp.d, cap, sp.Ts));
+  const SmithRstBlocks blocks = smith_rst_blocks(sp);
+  const RstRuntimeParams& law = blocks.law;
+  if (law.R.empty() || law.R[0] == 0.0) throw std::invalid_argument("R: leading coefficient must be non-zero");
+  const Api la(api, "law"), ma(api, "model");
+  const RstParts L = with_rst_order(static_cast<int>(law.R.size()) - 1, [&](auto n) {
+    return rst_parts_n<T, decltype(n)::value>(law, la, true);
+  });
+  const RstRuntimeParams& model = blocks.model;
+  const RstParts M = with_rst_order(nA, [&](auto n) {
+    constexpr int N = decltype(n)::value;
+    runtime::RstCoeffs<T, N> k;  // validated first, the fields named as the model's (runtime derive())
+    require(runtime::smith_rst_detail::model_status(runtime::derive<T, N>(rst_params_n<N>(model), k)));
+    return rst_parts_n<T, N>(model, ma, true);
+  });
+  bool ok = true;
+  const double ks = tr::is_fixed ? sp.u_full_scale / sp.y_full_scale : 1.0;
+  const auto dc = tr::gain_from_double(runtime::smith_rst_detail::model_dc(sp.A.data(), sp.B.data(), nA) * ks, ok);
+  if (!ok) throw std::invalid_argument("B: the model's DC gain B(1)/A(1) is out of the scalar type's range (rescale)");
+  Emitter E = api.E;
+  if constexpr (std::is_same_v<T, runtime::Q31>) { E.fix_shift("s->k.dc", dc); E.fix_shift("k->dc", dc); }
+  const std::string Ty = api.Ty, Gt = api.gain_type(), S = api.state(), Nm = api.name, z = E.zero();
+  const bool fl = !E.fixed();
+  const std::string CAP = std::to_string(cap), MASK = std::to_string(cap - 1);
+  const std::string what = "2DOF Smith predictor in its own structure, delay d = " + std::to_string(sp.d) +
+                           " samples (ring capacity " + CAP + "); the law: " + L.what + "; the model: " + M.what;
+  const std::string api_lines =
+      " * " + Nm + "_init(&s) starts from rest; " + Nm + "_reset(&s) and " + Nm + "_reset_to(&s, u0, r0, y0) (the model\n"
+      " * and the ring at the rest of the applied u0, the law at rest at r0, y0, u0) restart it; " + Nm + "_retune(&s, &k)\n"
+      " * swaps in a new set at a sample boundary (the law bumplessly at rest, runtime::Rst::apply_staged; a changed\n"
+      " * model restarts at the rest of the last applied u, so y_c = y) and " + Nm + "_set_limits(&s, lo, hi) new limits\n"
+      " * (0: done, -1: refused).  The design's coefficients are " + Nm + "_COEFFS; the blocks " + Nm + "_law_* and\n"
+      " * " + Nm + "_model_* are runtime::Rst's C (their own API)." +
+      (fl ? std::string()
+          : "\n * Q31: every gain's shift is a constant of this code; " + Nm + "_retune refuses a set with a non-zero gain\n"
+            " * at another shift, or a model of another realization or delta step (regenerate).");
+  const std::string states =
+      "r, y, y_c, the model's output ym, the ring ymh and the model's states\n"
+      " * (model.p[], model.v) in units of y_full_scale; u, ua, the law's states (law.p[], law.v) and the model's input\n"
+      " * model.r in units of u_full_scale; the law's gains t, ms from y to u units, the model's t (B) and dc from u to\n"
+      " * y units, the rest dimensionless.";
+  const std::string comment = comment_block(
+      Nm, noted(origin, what, sp.u_min, sp.u_max),
+      "2DOF Smith predictor, ym = D1 u_a, y_c = y + ym(k) - ym(k-d), R u = T r - S y_c (runtime::SmithRst)", E.ctype(),
+      sp.Ts, sp.y_full_scale, sp.u_full_scale, api_lines, states);
+  const std::string types = "/* the law, runtime::Rst on (r, y_c) */\n" + L.types + "typedef struct {\n" + L.fields + "} " +
+                            la.state() + ";\n\n/* the model D1 = B/A, runtime::Rst with R = A, T = z B, S = 0 */\n" +
+                            M.types + "typedef struct {\n" + M.fields + "} " + ma.state() +
+                            ";\n\ntypedef struct {\n  " + la.name + "_coeffs law;\n  " + ma.name + "_coeffs model;\n  " + Gt +
+                            " dc; /* D1(1) = B(1)/A(1), from u to y units (0 with an integrator) */\n  int d;  /* the "
+                            "delay in samples, 0 <= d < " + CAP + " */\n} " + Nm + "_coeffs;\n\n";
+  const std::string fields = "  " + Nm + "_coeffs k; /* the set in force (the law's limits: law.k) */\n  " + la.state() +
+                             " law;\n  " + ma.state() + " model;\n  " + Ty + " ymh[" + CAP +
+                             "]; /* model outputs, ym(k-L) at (head - L) & " + MASK + " */\n  " + Ty +
+                             " ym; /* ym(k), for the next compute */\n  " + Ty + " ua; /* the last applied u */\n  int head;\n";
+  const std::string decls = L.decls + "\n" + M.decls + "\nextern const " + Nm + "_coeffs " + Nm + "_COEFFS;\n\n" +
+                            basic_decls(api) + "void " + Nm + "_reset(" + S + "* s);\nvoid " + Nm + "_reset_to(" + S +
+                            "* s, " + Ty + " u0, " + Ty + " r0, " + Ty + " y0);\nint " + Nm + "_retune(" + S +
+                            "* s, const " + Nm + "_coeffs* k);\nint " + Nm + "_set_limits(" + S + "* s, " + Ty + " u_min, " +
+                            Ty + " u_max);\n";
+  std::ostringstream c;
+  c << "const " << Nm << "_coeffs " << Nm << "_COEFFS = {\n  " << L.coeffs_init << ",\n  " << M.coeffs_init << ",\n  "
+    << E.gain(dc) << ",\n  " << sp.d << "\n};\n\n";
+  // runtime SmithRst::rest_model(): the model and the ring at the rest of ua, ym = D1(1) ua
+  c << "static void " << Nm << "_rest_model(" << S << "* s, " << Ty << " ua) {\n  const " << Ty << " ym0 = "
+    << E.mul("s->k.dc", "ua") << ";\n  int i;\n  " << ma.name << "_reset_to(&s->model, ym0, ua, " << z
+    << ");\n  for (i = 0; i < " << CAP << "; ++i) {\n    s->ymh[i] = ym0;\n  }\n  s->ym = ym0;\n  s->ua = ua;\n"
+    << "  s->head = 0;\n}\n\n";
+  c << "void " << Nm << "_reset(" << S << "* s) {\n  " << la.name << "_reset(&s->law);\n  " << Nm << "_rest_model(s, " << z
+    << ");\n}\n\n";
+  c << "void " << Nm << "_reset_to(" << S << "* s, " << Ty << " u0, " << Ty << " r0, " << Ty << " y0) {\n  " << la.name
+    << "_reset_to(&s->law, u0, r0, y0);\n  " << Nm << "_rest_model(s, clamp_value(u0, s->law.k.u_min, s->law.k.u_max));\n}\n\n";
+  c << api.init() << "  s->k = " << Nm << "_COEFFS;\n  s->law.k = s->k.law;\n  s->model.k = s->k.model;\n  " << Nm
+    << "_reset(s);\n}\n\n";
+  c << api.compute() << "  " << Ty << " yc;\n  s->ymh[s->head] = s->ym;\n  yc = "
+    << E.add("y", E.sub("s->ym", "s->ymh[(s->head + " + CAP + " - s->k.d) & " + MASK + "]")) << ";\n  return "
+    << la.name << "_compute(&s->law, r, yc);\n}\n\n";
+  c << api.update() << "  " << la.name << "_update(&s->law, u_applied);\n  s->ua = u_applied;\n  s->ym = " << ma.name
+    << "_compute(&s->model, u_applied, " << z << ");\n  " << ma.name << "_update(&s->model, s->ym);\n  s->head = (s->head + 1) & "
+    << MASK << ";\n}\n\n";
+  // (no call on the right of ||: MISRA C:2012 13.5)
+  c << "int " << Nm << "_fault(const " << S << "* s) {\n  int f = " << la.name << "_fault(&s->law);\n  if (" << ma.name
+    << "_fault(&s->model) != 0) {\n    f = 1;\n  }\n  return f;\n}\n\n";
+  // runtime SmithRst::same_model(): t, ms, mao (and the delta step) and dc
+  const int n1 = nA + 1;
+  const auto differs = [&](const std::string& a, const std::string& b) {
+    return fl ? "(" + a + " != " + b + ")" : "((" + a + ".m != " + b + ".m) || (" + a + ".sh != " + b + ".sh))";
+  };
+  // (no conditional operator assigned to an int: MISRA C:2012 10.6)
+  c << "static int " << Nm << "_same_model(const " << Nm << "_coeffs* a, const " << Nm << "_coeffs* b) {\n  int same = 1;\n"
+    << "  int j;\n  if (" << (differs("a->dc", "b->dc") + (M.delta ? " || " + differs("a->model.dl", "b->model.dl") : std::string()))
+    << ") {\n    same = 0;\n  }\n  for (j = 0; j < " << n1 << "; ++j) {\n    if (" << differs("a->model.t[j]", "b->model.t[j]")
+    << " || " << differs("a->model.ms[j]", "b->model.ms[j]") << " || " << differs("a->model.mao[j]", "b->model.mao[j]")
+    << ") {\n      same = 0;\n    }\n  }\n  return same;\n}\n\n";
+  c << "int " << Nm << "_retune(" << S << "* s, const " << Nm << "_coeffs* k) {\n  int done = -1;\n  int ok = 0;\n  int changed = 0;\n  if ((k->d >= 0) && (k->d < "
+    << CAP << ")) {\n    ok = 1;\n  }\n  if (" << gain_refused(E, "k->dc") << ") {\n    ok = 0;\n  }\n  if (" << ma.name << "_check("
+    << (M.delta ? "&s->model, " : "") << "&k->model) == 0) {\n    ok = 0;\n  }\n  if (" << la.name << "_check("
+    << (L.delta ? "&s->law, " : "") << "&k->law) == 0) {\n    ok = 0;\n  }\n  if (ok != 0) {\n"
+    << "    if (" << Nm << "_same_model(k, &s->k) == 0) {\n      changed = 1;\n    }\n    (void)" << la.name
+    << "_retune(&s->law, &k->law, s->ua);\n    s->k = *k;\n    if (changed != 0) {\n      s->model.k = k->model;\n      "
+    << Nm << "_rest_model(s, s->ua);\n    }\n    done = 0;\n  }\n  return done;\n}\n\n";
+  c << "int " << Nm << "_set_limits(" << S << "* s, " << Ty << " u_min, " << Ty << " u_max) {\n  return " << la.name
+    << "_set_limits(&s->law, u_min, u_max);\n}\n";
+  const std::string body = la.named(L.body) + ma.named(M.body) + api.named(c.str());
+  // the model's limits are infinite (HUGE_VAL in NAME_COEFFS): the header brings math.h
+  std::string header = header_text(api, comment, types, fields, decls);
+  if (fl) header.replace(header.find("#include <stdint.h>\n"), 20, "#include <math.h>\n#include <stdint.h>\n");
+  return {header, api.source_named(comment, body),
+          "the law " + L.realization + "; the model " + M.realization};
+}
+
 // ---- measured deviation of a 2DOF Smith predictor's code from double --------------------
 // runtime::Rst<T, N> on r (its automatic realization, as the generated C runs it) closed
 // around the predictor's model z^-d B/A, simulated in double: y_k = -sum a_i y_{k-i} +
@@ -1107,6 +1298,10 @@ CFiles generate_c(const SmithRuntimeParams& p, CType type, const std::string& na
   return for_type(type, name, [&](auto t, const Api& api) { return smith_files<decltype(t)>(p, api, origin); });
 }
 
+CFiles generate_c(const SmithRstRuntimeParams& p, CType type, const std::string& name, const COrigin& origin) {
+  return for_type(type, name, [&](auto t, const Api& api) { return smith_rst_files<decltype(t)>(p, api, origin); });
+}
+
 ModelLoopDeviation rst_deviation_on_model(const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
   if (r.R.empty()) throw std::invalid_argument("R: must not be empty");
   return with_rst_order(static_cast<int>(r.R.size()) - 1,
@@ -1125,6 +1320,38 @@ RstRuntimeParams rst_runtime_params(const Rst& K) {
 RstRuntimeParams rst_runtime_params(const SmithPredictor& P) {
   RstRuntimeParams s = rst_runtime_params(P.equivalent_rst());
   s.Ao = P.observer().coeffs();  // the tap form's anti-windup (control/smith.hpp observer())
+  return s;
+}
+
+SmithRstBlocks smith_rst_blocks(const SmithRstRuntimeParams& sp) {
+  SmithRstBlocks b;
+  RstRuntimeParams& law = b.law;
+  law.R = sp.R; law.S = sp.S; law.T = sp.T; law.Ao = sp.Ao; law.Ts = sp.Ts;
+  law.u_min = sp.u_min; law.u_max = sp.u_max; law.y_full_scale = sp.y_full_scale; law.u_full_scale = sp.u_full_scale;
+  law.anti_windup = sp.anti_windup; law.form = sp.form;
+  RstRuntimeParams& m = b.model;  // runtime smith_rst_detail::model_params(), for vectors
+  m.R = sp.A;
+  if (!sp.B.empty()) m.T.assign(sp.B.begin() + 1, sp.B.end());  // z B: ym_{k+1} = (z B/A) u_k
+  m.T.push_back(0.0);
+  m.S = {0.0};
+  m.Ts = sp.Ts;
+  m.y_full_scale = sp.u_full_scale;  // its input is u, its output ym (y units)
+  m.u_full_scale = sp.y_full_scale;
+  m.anti_windup = false;
+  m.form = sp.model_form;
+  return b;
+}
+
+SmithRstRuntimeParams smith_rst_runtime_params(const SmithPredictor& P) {
+  SmithRstRuntimeParams s;
+  s.A = P.A.coeffs();
+  s.B.assign(P.A.coeffs().size() - P.B.coeffs().size(), 0.0);  // padded: B[0] = 0
+  s.B.insert(s.B.end(), P.B.coeffs().begin(), P.B.coeffs().end());
+  s.d = P.d;
+  s.R = P.R.coeffs();
+  s.S = P.S.coeffs();
+  s.T = P.reference_filter().coeffs();
+  s.Ts = P.Ts;
   return s;
 }
 

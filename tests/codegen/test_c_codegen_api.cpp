@@ -26,6 +26,7 @@
 #include "twodof/runtime/pid2.hpp"
 #include "twodof/runtime/rst.hpp"
 #include "twodof/runtime/smith.hpp"
+#include "twodof/runtime/smith_rst.hpp"
 #include "twodof/runtime/switching_pi.hpp"
 
 namespace fs = std::filesystem;
@@ -432,6 +433,55 @@ void check_smith_api(codegen::SmithRuntimeParams p, codegen::CType type, double 
   expect_same_lines(reset_to_c(f, f2, "smith", type, steps), rt);
 }
 
+// A 2DOF Smith predictor in its own structure (runtime::SmithRst): model 0.4/(z - 0.5), d = 2,
+// the law R = z - 1, S = 1.5 z - 0.7, T = z - 0.2; Q31 y_full_scale 1 and u_full_scale 2, inside
+// both headroom rules with every gain away from a binade's edge (the law's s0 y 0.75, the model's
+// b u 0.8), so that a retune by 1.02 keeps the Q31 shifts.
+codegen::SmithRstRuntimeParams smith_rst_spec(codegen::CType type) {
+  codegen::SmithRstRuntimeParams s;
+  s.A = {1.0, -0.5}; s.B = {0.0, 0.4}; s.d = 2;
+  s.R = {1.0, -1.0}; s.S = {1.5, -0.7}; s.T = {1.0, -0.2}; s.Ts = 0.1;
+  const double us = type == codegen::CType::q31 ? 2.0 : 1.0;
+  s.u_min = -0.8 * us; s.u_max = 0.85 * us; s.u_full_scale = us;
+  return s;
+}
+
+// The runtime's parameters of a SmithRstRuntimeParams of degrees 1, 1.
+SmithRstParams<1, 1> smith_rst_runtime(const codegen::SmithRstRuntimeParams& s) {
+  SmithRstParams<1, 1> p;
+  for (int i = 0; i < 2; ++i) { p.A[i] = s.A[i]; p.B[i] = s.B[i]; p.R[i] = s.R[i]; p.S[i] = s.S[i]; p.T[i] = s.T[i]; }
+  p.d = s.d; p.Ts = s.Ts; p.u_min = s.u_min; p.u_max = s.u_max;
+  p.y_full_scale = s.y_full_scale; p.u_full_scale = s.u_full_scale;
+  p.anti_windup = s.anti_windup; p.form = s.form; p.model_form = s.model_form;
+  return p;
+}
+
+// The generated structure against runtime::SmithRst under the script (reset_to, retune, new
+// limits, reset, NaN), sample for sample: scale multiplies the retuned set's S and T, model_gain
+// its B (a changed model: restarted at rest); Q31 refuses 0.6 (other shifts).
+template <class T>
+void check_smith_rst_api(codegen::CType type, double scale, double model_gain, bool refused = false,
+                         RstForm form = RstForm::automatic) {
+  codegen::SmithRstRuntimeParams p = smith_rst_spec(type), q = p;
+  p.form = q.form = p.model_form = q.model_form = form;
+  for (double& c : q.S) c *= scale;
+  for (double& c : q.T) c *= scale;
+  for (double& c : q.B) c *= model_gain;
+  const auto f = codegen::generate_c(p, type, "smrs", {"test", "none", ""});
+  const auto f2 = codegen::generate_c(q, type, "smrs", {"test", "none", ""});
+  const std::vector<Step> steps = script(CApi::reset_to, type != codegen::CType::q31);
+  SmithRst<T, 1, 1, 4> C(smith_rst_runtime(p));
+  ASSERT_TRUE(C.status().ok()) << C.status().field;
+  const double us = type == codegen::CType::q31 ? p.u_full_scale : 1.0;
+  int saturated = 0;
+  const auto rt = reset_to_runtime<T>(C, smith_rst_runtime(q), steps, from_d<T>(p.u_min / us), from_d<T>(p.u_max / us),
+                                      refused, saturated);
+  EXPECT_GT(saturated, 100) << "the script should saturate the loop";
+  std::printf("SmithRst %s (%s): %d of %zu samples at a limit\n", codegen::to_string(type), to_string(C.coeffs().law.form),
+              saturated, steps.size());
+  expect_same_lines(reset_to_c(f, f2, "smrs", type, steps), rt);
+}
+
 // Every kind of generated file, in every type (name: kind_type).
 std::vector<std::pair<std::string, codegen::CFiles>> every_generated_file() {
   std::vector<std::pair<std::string, codegen::CFiles>> v;
@@ -461,6 +511,10 @@ std::vector<std::pair<std::string, codegen::CFiles>> every_generated_file() {
     v.push_back({"smith2_" + ts, codegen::generate_c(sm, t, "smith2_" + ts, {})});
     sm.GT.clear(); sm.anti_windup = false;
     v.push_back({"smith1_" + ts, codegen::generate_c(sm, t, "smith1_" + ts, {})});
+    codegen::SmithRstRuntimeParams sr = smith_rst_spec(t);
+    v.push_back({"smrs_" + ts, codegen::generate_c(sr, t, "smrs_" + ts, {})});
+    sr.form = sr.model_form = RstForm::delta;
+    if (t != codegen::CType::q31) v.push_back({"smrsd_" + ts, codegen::generate_c(sr, t, "smrsd_" + ts, {})});
   }
   return v;
 }
@@ -537,6 +591,24 @@ TEST(CCodegenApi, Smith1DofEveryCallIdenticalToRuntime) { check_smith_every_type
 TEST(CCodegenApi, Smith2DofEveryCallIdenticalToRuntime) { check_smith_every_type(true); }
 TEST(CCodegenApi, SmithQ31RetuneToOtherShiftsIsRefused) {
   check_smith_api<Q31>(smith_spec(true, true), codegen::CType::q31, 1.6, true);
+}
+
+// Issue 15 sec. 2: the 2DOF Smith predictor in its own structure (the model, a ring of its
+// output, the law on y_c: two runtime::Rst blocks) in C, with the API of the others, sample for
+// sample with runtime::SmithRst through saturation, limits, retunes (law and model), initialised
+// resets and (floating point) a NaN: double and float bit for bit, Q31 exactly; both
+// realizations of the blocks.
+TEST(CCodegenApi, SmithStructureEveryCallIdenticalToRuntime) {
+  for (const RstForm form : {RstForm::coefficient, RstForm::delta}) {
+    SCOPED_TRACE(to_string(form));
+    check_smith_rst_api<double>(codegen::CType::f64, 1.2, 1.1, false, form);
+    check_smith_rst_api<float>(codegen::CType::f32, 1.2, 1.1, false, form);
+  }
+  check_smith_rst_api<Q31>(codegen::CType::q31, 1.02, 1.02, false, RstForm::coefficient);
+  check_smith_rst_api<Q31>(codegen::CType::q31, 1.02, 1.02);  // automatic: the law's choice
+}
+TEST(CCodegenApi, SmithStructureQ31RetuneToOtherShiftsIsRefused) {
+  check_smith_rst_api<Q31>(codegen::CType::q31, 0.6, 1.0, true, RstForm::coefficient);
 }
 
 // The generated files written into dir; their .c paths, space-separated.

@@ -99,52 +99,48 @@ TEST(CodegenCommand, SwitchingPiOfThePmsmExample) {
   EXPECT_NE(c.find("q31_neg"), std::string::npos);
 }
 
+namespace {
+void expect_compiles_strict(const fs::path& c_file);  // below
+}  // namespace
+
 TEST(CodegenCommand, SwitchingPiFromControllerTableAndSmithFromDesign) {
   const TempDir tmp;
   const fs::path& dir = tmp.path;
   const fs::path spec = write_spec(dir, kSwitchingPiSpec);
   for (const char* type : {"double", "float", "q31"})
     EXPECT_NE(codegen_ok(spec.string(), type, dir / type, "spi").find("anti-windup clamping"), std::string::npos);
-  // the 1DOF Smith predictor (bilinear inner design) in tap form; the 2DOF one as its RST.
-  // Float and Q31 are decided from the measured deviation on the predictor's model loop
-  // (codegen::rst_deviation_on_model, limit 1e-4): float (delta form) is emitted and says its
-  // deviation; Q31 at the full scales computed from the loop (y 2, u 2048) is refused in one
-  // line by that deviation, 6.4e-3 of the step.
+  // the 1DOF Smith predictor (bilinear inner design) in tap form; the 2DOF one in its own
+  // structure (runtime::SmithRst: the model, a ring of its output and the law on y_c) in every
+  // type.  Q31 was refused before (its equivalent RST deviated by 1.5e-2 on the model loop); now
+  // the full scales are computed from the loop (y 4: the model's a_2 ym needs more than 2) and
+  // the code is written; given full scales that cannot hold the model's products are refused.
   EXPECT_NE(codegen_ok(example("001_smith.toml"), "double", dir / "smith").find("runtime::Smith"), std::string::npos);
-  EXPECT_NE(codegen_ok(example("001_smith_rst.toml"), "double", dir / "smith_rst").find("runtime::Rst"), std::string::npos);
-  {
-    const fs::path out = dir / "smith_rst_float";
-    const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type float --out " +
-                               out.string());
-    ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* type : {"double", "float", "q31"}) {
+    const fs::path out = dir / (std::string("smith_rst_") + type);
+    const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type " + type +
+                               " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << type << ": " << r.err;
     const std::string h = twodof::testing::read_text_file(out / "controller.h");
-    EXPECT_NE(h.find("realization delta"), std::string::npos) << h.substr(0, 900);
-    EXPECT_NE(h.find("y deviates from double by"), std::string::npos) << h.substr(0, 900);
-    EXPECT_NE(r.out.find("y deviates from double by"), std::string::npos) << r.out;
-    expect_compiles(out / "controller.c");
+    EXPECT_NE(h.find("(runtime::SmithRst)"), std::string::npos) << h.substr(0, 900);
+    EXPECT_NE(h.find("controller_law_compute"), std::string::npos);
+    EXPECT_NE(h.find("controller_model_compute"), std::string::npos);
+    EXPECT_NE(r.out.find("realization: the law "), std::string::npos) << r.out;
+    if (std::string(type) == "q31") {
+      EXPECT_NE(h.find("y_full_scale = 4.0 and u_full_scale = 2048.0"), std::string::npos) << h.substr(0, 2000);
+      EXPECT_NE(h.find("State scaling (Q31): r, y, y_c, the model's output ym"), std::string::npos);
+    }
+    expect_compiles_strict(out / "controller.c");
   }
   {
-    const fs::path out = dir / "smith_rst_q31";
-    const auto r = run_command(cli() + " codegen " + example("001_smith_rst.toml") + " --lang c --type q31 --out " +
-                               out.string());
-    EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("twodof: error: --type: the 2DOF Smith predictor in q31 on the predictor's model loop"),
-              std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("more than 1e-4 at y_full_scale 2, u_full_scale 2048"), std::string::npos) << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
-    EXPECT_FALSE(fs::exists(out));
-  }
-  {
-    // full scales that keep the rule: the deviation on the model loop refuses it (1.5e-2)
+    // y_full_scale 2 cannot hold the model's products a_j ym (2.6): refused in one line
     const std::string text = twodof::testing::read_text_file(example("001_smith_rst.toml")) +
                              "\n[codegen]\ny_full_scale = 2.0\nu_full_scale = 4096.0\n";
     const fs::path out = dir / "smith_rst_q31_scaled";
     const auto r = run_command(cli() + " codegen " + write_spec(dir, text).string() + " --lang c --type q31 --out " +
                                out.string());
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("twodof: error: --type: the 2DOF Smith predictor in q31 on the predictor's model loop"),
-              std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("more than 1e-4"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.rfind("twodof: error: codegen.y_full_scale: the loop's peak", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("the model's"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
     EXPECT_FALSE(fs::exists(out));
   }

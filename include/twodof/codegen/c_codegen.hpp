@@ -22,7 +22,9 @@
 // Controllers: Pid2 (runtime::Pid2), RST of any order up to 16 (runtime::Rst), the switching
 // PI of 004 (runtime::SwitchingPi, both band-switch rules) and the Smith predictor in tap form,
 // 1DOF on e or 2DOF with r taps (runtime::Smith: its ring buffers get the smallest power-of-two
-// capacity above the largest lag; the outputs do not depend on the capacity).
+// capacity above the largest lag; the outputs do not depend on the capacity), and the 2DOF Smith
+// predictor in its own structure (runtime::SmithRst: the law and the model as two Rst blocks,
+// NAME_law_* and NAME_model_*, and a ring of the model's output; SmithRstRuntimeParams).
 // Coefficients are derived by runtime::derive(), so they are the very numbers the runtime
 // uses, printed in the shortest form that reads back to the same value.  Units: double and
 // float take and return physical units; Q31 works in units of y_full_scale (r, y) and
@@ -40,6 +42,7 @@
 #include "twodof/runtime/pid2.hpp"
 #include "twodof/runtime/rst.hpp"
 #include "twodof/runtime/smith.hpp"
+#include "twodof/runtime/smith_rst.hpp"
 #include "twodof/runtime/switching_pi.hpp"
 
 namespace twodof::codegen {
@@ -96,6 +99,23 @@ struct SmithRuntimeParams {
   bool anti_windup = true;  ///< runtime::SmithParams::anti_windup: F on the past unsaturated v
 };
 
+/// The 2DOF Smith predictor in its own structure (runtime::SmithRst, runtime/smith_rst.hpp): the
+/// model D1 = B/A (B padded to as many coefficients as A, B[0] = 0), the dead time d, the law
+/// R u = T r - S y_c (Ao its observer, empty: z^deg R).  Codegen's limits: degrees up to 16, d up
+/// to 1023.  The C holds the law and the model as two runtime::Rst blocks (NAME_law_*,
+/// NAME_model_*), a ring of the model's output and NAME_reset_to, NAME_retune, NAME_set_limits.
+struct SmithRstRuntimeParams {
+  std::vector<double> A, B;  ///< descending powers of z
+  int d = 0;
+  std::vector<double> R, S, T, Ao;
+  double Ts = 0.0;
+  double u_min = -HUGE_VAL, u_max = HUGE_VAL;
+  double y_full_scale = 1.0, u_full_scale = 1.0;  ///< Q31 only: r, y, y_c, ym; u
+  bool anti_windup = true;                        ///< the law's observer form
+  runtime::RstForm form = runtime::RstForm::automatic;        ///< the law's realization
+  runtime::RstForm model_form = runtime::RstForm::automatic;  ///< the model's
+};
+
 /// A name usable as a C identifier prefix: [A-Za-z_][A-Za-z0-9_]*.
 bool is_c_identifier(const std::string& name);
 
@@ -106,6 +126,7 @@ CFiles generate_c(const RstRuntimeParams& p, CType type, const std::string& name
 CFiles generate_c(const runtime::SwitchingPiParams& p, CType type, const std::string& name,
                   const COrigin& origin);
 CFiles generate_c(const SmithRuntimeParams& p, CType type, const std::string& name, const COrigin& origin);
+CFiles generate_c(const SmithRstRuntimeParams& p, CType type, const std::string& name, const COrigin& origin);
 
 /// How far code of `type` strays from double on a predictor's own loop (rst_deviation_on_model).
 struct ModelLoopDeviation {
@@ -130,5 +151,15 @@ RstRuntimeParams rst_runtime_params(const SmithPredictor& P);
 /// SmithRuntimeParams of a control-layer predictor: the non-zero taps of smith_taps(P), in order (what
 /// sim/ hands runtime::Smith); a 2DOF predictor (P.two_dof()) gets its r taps GT as well.
 SmithRuntimeParams smith_runtime_params(const SmithPredictor& P);
+/// The two runtime::Rst blocks of the structure (runtime/smith_rst.hpp smith_rst_detail): the law
+/// on (r, y_c) with p's limits and full scales, and the model (R = A, T = z B, S = 0, no limits,
+/// no anti-windup; its input u in u_full_scale, output ym in y_full_scale: the full scales swapped).
+struct SmithRstBlocks {
+  RstRuntimeParams law, model;
+};
+SmithRstBlocks smith_rst_blocks(const SmithRstRuntimeParams& p);
+/// SmithRstRuntimeParams of a control-layer predictor (control/smith.hpp smith_rst_params() for
+/// vectors): A, B padded, d, R, S, and T (S for the 1DOF predictor), Ts; limits and full scales to add.
+SmithRstRuntimeParams smith_rst_runtime_params(const SmithPredictor& P);
 
 }  // namespace twodof::codegen

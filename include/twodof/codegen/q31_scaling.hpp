@@ -61,6 +61,11 @@ Q31Scaling q31_scaling(const runtime::SwitchingPiParams& p, const std::vector<do
                        const std::vector<double>& ua, double y_full_scale = 0.0);
 Q31Scaling q31_scaling(const SmithRuntimeParams& p, const std::vector<double>& r, const std::vector<double>& y,
                        const std::vector<double>& ua, double y_full_scale = 0.0);
+/// The 2DOF Smith predictor in its own structure (runtime::SmithRst; smith_rst_scaling.cpp): the
+/// scaler above on its two Rst blocks -- the law on (r, y_c), the model on (u_a, 0), its output
+/// side in units of y_full_scale -- with y_full_scale holding both and u_full_scale the law's.
+Q31Scaling q31_scaling(const SmithRstRuntimeParams& p, const std::vector<double>& r, const std::vector<double>& y,
+                       const std::vector<double>& ua, double y_full_scale = 0.0);
 
 /// One line for the generated header: each full scale computed (its peak, what set it) or given.
 std::string scaling_note(const Q31Scaling& s, bool y_given, bool u_given);
