@@ -7,12 +7,12 @@
 #include "twodof/codegen/c_codegen.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <map>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -267,6 +267,42 @@ COrigin noted(const COrigin& origin, const std::string& what, double u_min, doub
   return o;
 }
 
+// The body's static helpers are written with their short names; each call `helper(` that starts
+// a word gets the prefix (NAME_), and clamp_value becomes the numeric type's clamp function.
+// A plain scan instead of std::regex: the same renaming, and <regex> alone made this file the
+// slowest of the library to compile (136 s under the sanitizers at -O1).
+std::string prefix_helper_calls(const std::string& body, const std::string& prefix,
+                                const std::string& clamp_function) {
+  static const char* const kHelpers[] = {"apply_mode", "rate_bounds", "bounds", "poison", "clear",
+                                         "advance", "update_general", "check", "clamp_value"};
+  const auto word_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+  };
+  std::string out;
+  out.reserve(body.size() + body.size() / 8);
+  std::size_t i = 0;
+  while (i < body.size()) {
+    bool renamed = false;
+    if (i == 0 || !word_char(body[i - 1])) {
+      for (const char* helper : kHelpers) {
+        const std::string call = std::string(helper) + "(";
+        if (body.compare(i, call.size(), call) != 0) continue;
+        out += (call == "clamp_value(") ? clamp_function + "(" : prefix + call;
+        i += call.size();
+        renamed = true;
+        break;
+      }
+    }
+    if (!renamed) out += body[i++];
+  }
+  // a call already written with the prefix still goes to the clamp function
+  const std::string prefixed_clamp = prefix + "clamp_value(";
+  for (std::size_t at = out.find(prefixed_clamp); at != std::string::npos;
+       at = out.find(prefixed_clamp, at))
+    out.replace(at, prefixed_clamp.size(), clamp_function + "("), at += clamp_function.size() + 1;
+  return out;
+}
+
 // The scalar's emitter and the names of the generated API for the prefix `name`.
 struct Api {
   Api(CType type, const std::string& prefix) : E(type, prefix), name(prefix), Ty(E.type()), gain_owner(prefix) {}
@@ -302,10 +338,7 @@ struct Api {
   }
   /// body with its static functions named NAME_f (clamp_value: the emitter's clamp helper).
   std::string named(const std::string& body) const {
-    static const std::regex helper(
-        R"(\b(apply_mode|rate_bounds|bounds|poison|clear|advance|update_general|check|clamp_value)\()");
-    const std::string n = std::regex_replace(body, helper, name + "_$1(");
-    return std::regex_replace(n, std::regex(name + "_clamp_value\\("), E.fn("clamp") + "(");
+    return prefix_helper_calls(body, name + "_", E.fn("clamp"));
   }
   /// The .c file of an already named body.
   std::string source_named(const std::string& comment, const std::string& named_body) const {
