@@ -17,6 +17,17 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(TWODOF_BUILD_TESTS "Build the tests" ON)
 option(TWODOF_BUILD_BENCH "Build the benchmarks" ON)
 option(TWODOF_BUILD_TARGET_TESTS "Build the Cortex-M images and their QEMU tests (tests/target; needs gcc-arm-none-eabi and qemu-system-arm)" ON)
+# Extra compile options for the test sources only, e.g. -O0 in the sanitized build
+# (scripts/build.sh --sanitize): the code under test keeps the build type's optimization, and
+# the test sources (GoogleTest bodies, little arithmetic) compile 2-5 times faster under the
+# sanitizers at -O0.  The tests that compute their own references (extended precision, long
+# simulations) keep the build type's flags: at -O0 they ran 5-8 times longer under the
+# sanitizers (HighOrderAccuracy.* 5-8 s -> 36-45 s each), more than their compile saves.
+set(TWODOF_TEST_COMPILE_OPTIONS "" CACHE STRING "Compile options added to the test sources only")
+set(TWODOF_TESTS_KEEP_BUILD_FLAGS
+  tests/analysis/test_high_order_accuracy.cpp tests/analysis/test_norms.cpp
+  tests/lti/test_zoh_simulation.cpp tests/runtime/test_rst_fast_sampling.cpp)
+list(TRANSFORM TWODOF_TESTS_KEEP_BUILD_FLAGS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 option(TWODOF_BUILD_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 # Sanitizers for everything built here, e.g. -DTWODOF_SANITIZE=address,undefined (scripts/fuzz.sh):
 # any error report ends the program.
@@ -215,6 +226,11 @@ if(TWODOF_BUILD_TESTS)
       add_executable(test_${folder} ${_tsrc})
       target_link_libraries(test_${folder} PRIVATE ${TWODOF_TEST_LIBS_${folder}} GTest::gtest_main)
       target_include_directories(test_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+      if(TWODOF_TEST_COMPILE_OPTIONS)
+        set(_tfast ${_tsrc})
+        list(REMOVE_ITEM _tfast ${TWODOF_TESTS_KEEP_BUILD_FLAGS})
+        set_property(SOURCE ${_tfast} APPEND PROPERTY COMPILE_OPTIONS ${TWODOF_TEST_COMPILE_OPTIONS})
+      endif()
       target_compile_definitions(test_${folder} PRIVATE
         TWODOF_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         TWODOF_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"

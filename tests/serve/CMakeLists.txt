@@ -4,6 +4,7 @@
 add_executable(test_serve_browser ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_tune_browser.cpp)
 target_link_libraries(test_serve_browser PRIVATE twodof_cli_lib GTest::gtest_main)
 target_include_directories(test_serve_browser PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_options(test_serve_browser PRIVATE ${TWODOF_TEST_COMPILE_OPTIONS})
 target_compile_definitions(test_serve_browser PRIVATE
   TWODOF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TWODOF_BINARY_DIR="${CMAKE_BINARY_DIR}"
