@@ -5,8 +5,8 @@
 // sampled with [simulation] Ts and discretization; every designed controller takes its limits
 // u_min/u_max from [simulation], as `twodof simulate` does; the optional [codegen] table gives
 // name, y_full_scale and u_full_scale).  Pid2, Rst, the switching PI (pmsm-cascade) and the 1DOF
-// Smith predictor (smith with inner = "bilinear") are emitted; a 2DOF Smith predictor arrives
-// as its equivalent RST (float and Q31 when measured within 1e-4 of double on its model loop).
+// Smith predictor (smith with inner = "bilinear") are emitted; a 2DOF Smith predictor is emitted
+// in its own structure (runtime::SmithRst: the model D1 and the RST law on y_c) in every type.
 // Errors name the SPEC field, exit status 2 (app.cpp); nothing half-written: both files are
 // generated first, then written by report::write_output_files (each atomically, never over a
 // file twodof did not write).

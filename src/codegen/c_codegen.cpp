@@ -1243,52 +1243,6 @@ CFiles smith_rst_files(const SmithRstRuntimeParams& sp, const Api& api, const CO
           "the law " + L.realization + "; the model " + M.realization};
 }
 
-// ---- measured deviation of a 2DOF Smith predictor's code from double --------------------
-// runtime::Rst<T, N> on r (its automatic realization, as the generated C runs it) closed
-// around the predictor's model z^-d B/A, simulated in double: y_k = -sum a_i y_{k-i} +
-// sum b_j u_{k-d-(nA-nB)-j}; the unit step (Q31: half of y_full_scale).
-template <class T, int N>
-std::vector<double> rst_model_loop(const RstRuntimeParams& r, const SmithPredictor& P, int n) {
-  using tr = runtime::scalar_traits<T>;
-  runtime::Rst<T, N> C(rst_params_n<N>(r));
-  require(C.status());
-  const bool q = tr::is_fixed;
-  const double ys = q ? r.y_full_scale : 1.0, us = q ? r.u_full_scale : 1.0, step = q ? 0.5 * r.y_full_scale : 1.0;
-  const int nA = P.A.degree(), nB = P.B.degree(), lag = P.d + nA - nB;
-  std::vector<double> y(n, 0.0), u(n, 0.0);
-  for (int k = 0; k < n; ++k) {
-    double yk = 0.0;
-    for (int i = 1; i <= nA && i <= k; ++i) yk -= P.A.coeff(nA - i) * y[k - i];
-    for (int j = 0; j <= nB; ++j)
-      if (k - lag - j >= 0) yk += P.B.coeff(nB - j) * u[k - lag - j];
-    y[k] = yk;
-    const T uk = C.compute(tr::from_double(step / ys), tr::from_double(yk / ys));
-    C.update(uk);
-    u[k] = tr::to_double(uk) * us;
-  }
-  for (double& v : y) v /= step;
-  return y;
-}
-
-template <int N>
-ModelLoopDeviation rst_deviation_n(const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
-  // the horizon: three times the double loop's 1 % settling, 200 to 20000 samples
-  std::vector<double> yd = rst_model_loop<double, N>(r, P, 20000);
-  int settled = 0;
-  for (int k = 0; k < static_cast<int>(yd.size()); ++k)
-    if (!(std::fabs(yd[k] - 1.0) <= 0.01)) settled = k + 1;
-  ModelLoopDeviation d;
-  d.samples = std::min(20000, std::max(200, 3 * settled));
-  yd.resize(static_cast<std::size_t>(d.samples));
-  // (double against itself: the same causal run, so its first samples are yd)
-  const std::vector<double> y = type == CType::f32 ? rst_model_loop<float, N>(r, P, d.samples)
-                              : type == CType::q31 ? rst_model_loop<runtime::Q31, N>(r, P, d.samples)
-                                                   : yd;
-  for (int k = 0; k < d.samples; ++k) d.y = std::fmax(d.y, std::fabs(y[k] - yd[k]));
-  if (!std::isfinite(d.y) || settled == 20000) d.y = HUGE_VAL;  // a loop that does not settle in double
-  return d;
-}
-
 void check_name(const std::string& name) {
   if (!is_c_identifier(name))
     throw std::invalid_argument("name: must be a C identifier ([A-Za-z_][A-Za-z0-9_]*), got \"" + name + "\"");
@@ -1333,12 +1287,6 @@ CFiles generate_c(const SmithRuntimeParams& p, CType type, const std::string& na
 
 CFiles generate_c(const SmithRstRuntimeParams& p, CType type, const std::string& name, const COrigin& origin) {
   return for_type(type, name, [&](auto t, const Api& api) { return smith_rst_files<decltype(t)>(p, api, origin); });
-}
-
-ModelLoopDeviation rst_deviation_on_model(const RstRuntimeParams& r, const SmithPredictor& P, CType type) {
-  if (r.R.empty()) throw std::invalid_argument("R: must not be empty");
-  return with_rst_order(static_cast<int>(r.R.size()) - 1,
-                        [&](auto n) { return rst_deviation_n<decltype(n)::value>(r, P, type); });
 }
 
 RstRuntimeParams rst_runtime_params(const Rst& K) {

@@ -446,7 +446,6 @@ class EinfBound {
   };
   std::vector<Sample> samples_;
   double dc0_floor_ = 0.0;  ///< |Ru(0)|^2 + k2^2 |Rw(0)|^2, the same for every gain
-  double dc0_ru_ = 0.0, dc0_rw_ = 0.0;
 };
 
 /// The admissible Kup interval {Kup : E2(Kup) <= bound} (empty: lo > hi).

@@ -128,20 +128,6 @@ CFiles generate_c(const runtime::SwitchingPiParams& p, CType type, const std::st
 CFiles generate_c(const SmithRuntimeParams& p, CType type, const std::string& name, const COrigin& origin);
 CFiles generate_c(const SmithRstRuntimeParams& p, CType type, const std::string& name, const COrigin& origin);
 
-/// How far code of `type` strays from double on a predictor's own loop (rst_deviation_on_model).
-struct ModelLoopDeviation {
-  double y = 0.0;   ///< largest |y - y_double| over the horizon, relative to the step (+inf: the double loop does not settle)
-  int samples = 0;  ///< the horizon: three times the double loop's 1 % settling time, 200..20000 samples
-};
-/// The largest deviation from double, relative to the step, of the output y when runtime::Rst in
-/// `type` (its automatic realization, which the generated C repeats bit for bit) runs r -- P's
-/// equivalent RST -- around P's model z^-d B/A simulated in double: a reference step of 1
-/// (Q31: half of y_full_scale), r's limits and full scales.  The figure codegen decides on.
-ModelLoopDeviation rst_deviation_on_model(const RstRuntimeParams& r, const SmithPredictor& P, CType type);
-/// codegen emits a 2DOF Smith predictor in float or Q31 when its deviation is at most this
-/// (issue 15's goal for float RST: 1e-4 of double).
-constexpr double kModelLoopDeviationLimit = 1e-4;
-
 /// RstRuntimeParams of a control-layer Rst (S and T padded to deg R), with limits to add.
 RstRuntimeParams rst_runtime_params(const Rst& K);
 /// The equivalent RST of a Smith predictor with its anti-windup observer Ao = P.observer()
