@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
@@ -269,12 +270,14 @@ COrigin noted(const COrigin& origin, const std::string& what, double u_min, doub
 
 // The body's static helpers are written with their short names; each call `helper(` that starts
 // a word gets the prefix (NAME_), and clamp_value becomes the numeric type's clamp function.
-// A plain scan instead of std::regex: the same renaming, and <regex> alone made this file the
-// slowest of the library to compile (136 s under the sanitizers at -O1).
+// A plain scan instead of std::regex: the same renaming, without the ~20 of this file's 136
+// CPU-s of compile time under the sanitizers at -O1 that <regex> cost (the slowest file of the
+// library).
 std::string prefix_helper_calls(const std::string& body, const std::string& prefix,
                                 const std::string& clamp_function) {
-  static const char* const kHelpers[] = {"apply_mode", "rate_bounds", "bounds", "poison", "clear",
-                                         "advance", "update_general", "check", "clamp_value"};
+  static constexpr std::string_view kHelpers[] = {"apply_mode", "rate_bounds", "bounds",
+                                                  "poison", "clear", "advance",
+                                                  "update_general", "check", "clamp_value"};
   const auto word_char = [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
   };
@@ -284,11 +287,12 @@ std::string prefix_helper_calls(const std::string& body, const std::string& pref
   while (i < body.size()) {
     bool renamed = false;
     if (i == 0 || !word_char(body[i - 1])) {
-      for (const char* helper : kHelpers) {
-        const std::string call = std::string(helper) + "(";
-        if (body.compare(i, call.size(), call) != 0) continue;
-        out += (call == "clamp_value(") ? clamp_function + "(" : prefix + call;
-        i += call.size();
+      for (const std::string_view helper : kHelpers) {
+        const std::size_t end = i + helper.size();  // the call's "(" is at end
+        if (end >= body.size() || body[end] != '(' || body.compare(i, helper.size(), helper) != 0) continue;
+        out += helper == "clamp_value" ? clamp_function : prefix + std::string(helper);
+        out += '(';
+        i = end + 1;
         renamed = true;
         break;
       }
